@@ -1,0 +1,112 @@
+//! Finding PEER record files in directories (a user's PEER download or the shipped set).
+use crate::CatalogueError;
+use rockfrag_records::Quantity;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+
+/// A record file found on disk, before it is read.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
+pub struct RecordFile {
+    /// Stable id: the file name without `.gz` and without the `.AT2`/`.VT2`/`.DT2` extension.
+    pub record_id: String,
+    /// Full path.
+    pub path: PathBuf,
+    /// File name (no directory).
+    pub file_name: String,
+    /// Quantity implied by the extension.
+    pub quantity: Quantity,
+    /// RSN parsed from an NGA-West2 style name (`RSN1063_...`), if any.
+    pub rsn_from_name: Option<u32>,
+}
+
+/// The quantity and record id implied by a file name, if it is a PEER record file.
+pub fn classify_file_name(file_name: &str) -> Option<(Quantity, String)> {
+    let base = file_name
+        .strip_suffix(".gz")
+        .or_else(|| file_name.strip_suffix(".GZ"))
+        .unwrap_or(file_name);
+    let (stem, ext) = base.rsplit_once('.')?;
+    let quantity = match ext.to_ascii_uppercase().as_str() {
+        "AT2" => Quantity::Acceleration,
+        "VT2" => Quantity::Velocity,
+        "DT2" => Quantity::Displacement,
+        _ => return None,
+    };
+    if stem.is_empty() {
+        return None;
+    }
+    Some((quantity, stem.to_owned()))
+}
+
+/// The RSN in an NGA-West2 file name such as `RSN1063_NORTHR_RRS228.AT2` (case-insensitive prefix).
+pub fn rsn_from_file_name(file_name: &str) -> Option<u32> {
+    let upper = file_name.to_ascii_uppercase();
+    let rest = upper.strip_prefix("RSN")?;
+    let digits: String = rest.chars().take_while(|c| c.is_ascii_digit()).collect();
+    if digits.is_empty() {
+        return None;
+    }
+    digits.parse().ok()
+}
+
+/// List the PEER record files given: each path is a record file (any name; the quantity comes
+/// from its extension, or acceleration when it has none of `.AT2/.VT2/.DT2`) or a directory whose
+/// PEER files (by extension, not recursive) are taken. Sorted by record id then quantity. Two
+/// files with the same id and quantity (e.g. `X.AT2` and `X.AT2.gz`, or the same name in two
+/// directories) are an error: rockfrag never silently picks one processing.
+pub fn discover(paths: &[PathBuf]) -> Result<Vec<RecordFile>, CatalogueError> {
+    let mut found: BTreeMap<(String, Quantity), RecordFile> = BTreeMap::new();
+    for dir in paths {
+        let io = |source| CatalogueError::Io {
+            path: dir.clone(),
+            source,
+        };
+        let mut names = Vec::new();
+        let single_file = std::fs::metadata(dir).map_err(io)?.is_file();
+        if single_file {
+            names.push((dir.clone(), dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()));
+        } else {
+            for entry in std::fs::read_dir(dir).map_err(io)? {
+                let entry = entry.map_err(io)?;
+                if !entry.path().is_file() {
+                    continue;
+                }
+                names.push((entry.path(), entry.file_name().to_string_lossy().into_owned()));
+            }
+        }
+        names.sort();
+        for (path, file_name) in names {
+            let classified = classify_file_name(&file_name).or_else(|| {
+                single_file.then(|| {
+                    let stem = file_name.split('.').next().unwrap_or(&file_name).to_owned();
+                    (Quantity::Acceleration, stem)
+                })
+            });
+            let Some((quantity, record_id)) = classified else {
+                continue;
+            };
+            let file = RecordFile {
+                rsn_from_name: rsn_from_file_name(&file_name),
+                record_id: record_id.clone(),
+                path,
+                file_name,
+                quantity,
+            };
+            if let Some(previous) = found.get(&(record_id.clone(), quantity)) {
+                return Err(CatalogueError::DuplicateRecordId {
+                    record_id,
+                    first: previous.path.clone(),
+                    second: file.path,
+                });
+            }
+            found.insert((record_id, quantity), file);
+        }
+    }
+    Ok(found.into_values().collect())
+}
+
+/// Path of the records shipped with rockfrag (`catalogue/data/records`, gzip-compressed PEER files).
+pub fn shipped_records_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("data").join("records")
+}

@@ -1,0 +1,58 @@
+//! The error type of the catalogue crate.
+use std::path::PathBuf;
+
+/// Everything that can be wrong with a catalogue file or a records directory.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum CatalogueError {
+    /// A catalogue CSV row is malformed.
+    #[error("{source_name}: line {line}: column `{column}`: {reason} (value `{value}`)")]
+    Csv {
+        /// Catalogue name or path.
+        source_name: String,
+        /// 1-based line.
+        line: usize,
+        /// Column name.
+        column: String,
+        /// Offending text.
+        value: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A catalogue CSV header lacks a required column.
+    #[error("{source_name}: line 1: missing column `{column}`")]
+    MissingColumn {
+        /// Catalogue name or path.
+        source_name: String,
+        /// Column name.
+        column: String,
+    },
+    /// Two rows share one RSN.
+    #[error("{source_name}: line {line}: RSN {rsn} appears twice")]
+    DuplicateRsn {
+        /// Catalogue name or path.
+        source_name: String,
+        /// 1-based line of the second row.
+        line: usize,
+        /// The RSN.
+        rsn: u32,
+    },
+    /// A directory could not be listed.
+    #[error("{path}: cannot list directory: {source}")]
+    Io {
+        /// Directory.
+        path: PathBuf,
+        /// Underlying error.
+        source: std::io::Error,
+    },
+    /// Two files map to the same record id.
+    #[error("record id `{record_id}` is given by two files: {first} and {second}")]
+    DuplicateRecordId {
+        /// The id.
+        record_id: String,
+        /// First file.
+        first: PathBuf,
+        /// Second file.
+        second: PathBuf,
+    },
+}

@@ -1,0 +1,114 @@
+//! Matching record files to catalogue rows, and the horizontal/vertical classification.
+use crate::{Catalogue, CatalogueEntry};
+use rockfrag_records::Header;
+
+/// How a record was tied to a catalogue row.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MatchOutcome {
+    /// The file name carries the RSN (`RSN1063_...`) and the catalogue has it.
+    ByFileName(u32),
+    /// Older distributions (`NST-N.AT2`): unique catalogue row with the header's station and year.
+    ByHeader(u32),
+    /// The file name's RSN is not a pulse-like record of the catalogue.
+    NotCatalogued(u32),
+    /// No RSN could be established; the reason says why.
+    Unmatched(String),
+}
+
+impl MatchOutcome {
+    /// The matched catalogue RSN, if any.
+    pub fn rsn(&self) -> Option<u32> {
+        match self {
+            MatchOutcome::ByFileName(r) | MatchOutcome::ByHeader(r) | MatchOutcome::NotCatalogued(r) => Some(*r),
+            MatchOutcome::Unmatched(_) => None,
+        }
+    }
+}
+
+/// Horizontal or vertical component.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
+pub enum Orientation {
+    /// Horizontal component.
+    Horizontal,
+    /// Vertical component.
+    Vertical,
+}
+
+impl Orientation {
+    /// `H` or `V`.
+    pub fn code(self) -> &'static str {
+        match self {
+            Orientation::Horizontal => "H",
+            Orientation::Vertical => "V",
+        }
+    }
+}
+
+fn normalise(s: &str) -> String {
+    s.chars().filter(|c| c.is_ascii_alphanumeric()).map(|c| c.to_ascii_uppercase()).collect()
+}
+
+/// Vertical when the header component (or, lacking it, the end of the record id) is one of the
+/// vertical codes used by PEER: `UP`, `DWN`, `DOWN`, `V`, `VER`, `VERT`, `Z`.
+pub fn orientation_of(component: Option<&str>, record_id: &str) -> Orientation {
+    const VERTICAL: [&str; 7] = ["UP", "DWN", "DOWN", "V", "VER", "VERT", "Z"];
+    if let Some(c) = component {
+        let c = normalise(c);
+        if !c.is_empty() {
+            return if VERTICAL.contains(&c.as_str()) { Orientation::Vertical } else { Orientation::Horizontal };
+        }
+    }
+    let upper = record_id.to_ascii_uppercase();
+    if upper.ends_with("-UP") || upper.ends_with("UP") || upper.ends_with("DWN") {
+        Orientation::Vertical
+    } else {
+        Orientation::Horizontal
+    }
+}
+
+/// A four-digit year from a date written `1/17/1994`, `09/20/99` or `10/15/79 2316`.
+fn year_of(date: &str) -> Option<i32> {
+    let last = date.split_whitespace().next()?.rsplit('/').next()?;
+    let y: i32 = last.parse().ok()?;
+    Some(match last.len() {
+        4 => y,
+        2 if y >= 30 => 1900 + y,
+        2 => 2000 + y,
+        _ => return None,
+    })
+}
+
+impl Catalogue {
+    /// Tie a record to a catalogue row: by the RSN in its file name, else by the header's station
+    /// and year (which must select exactly one row).
+    pub fn match_record(&self, rsn_from_name: Option<u32>, header: Option<&Header>) -> MatchOutcome {
+        if let Some(rsn) = rsn_from_name {
+            return if self.get(rsn).is_some() {
+                MatchOutcome::ByFileName(rsn)
+            } else {
+                MatchOutcome::NotCatalogued(rsn)
+            };
+        }
+        let Some(header) = header else {
+            return MatchOutcome::Unmatched("no RSN in the file name and no header".to_owned());
+        };
+        let Some(station) = header.station.as_deref() else {
+            return MatchOutcome::Unmatched("no RSN in the file name and no station in the header".to_owned());
+        };
+        let year = header.date.as_deref().and_then(year_of);
+        let station = normalise(station);
+        let candidates: Vec<&CatalogueEntry> = self
+            .entries()
+            .filter(|e| normalise(&e.station) == station && year.is_none_or(|y| y == e.year))
+            .collect();
+        match candidates.as_slice() {
+            [one] => MatchOutcome::ByHeader(one.rsn),
+            [] => MatchOutcome::Unmatched(format!("no catalogue row for station `{station}`")),
+            many => MatchOutcome::Unmatched(format!(
+                "station `{station}` matches {} catalogue rows (RSN {})",
+                many.len(),
+                many.iter().map(|e| e.rsn.to_string()).collect::<Vec<_>>().join(", ")
+            )),
+        }
+    }
+}

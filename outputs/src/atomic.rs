@@ -1,0 +1,64 @@
+//! Atomic file replacement: write to a sibling temporary file, flush, then rename over the target.
+//!
+//! A reader (or a rerun after a crash) sees either the complete old file or the complete new one,
+//! never a partial write. The temporary name carries the process id so that concurrent writers of
+//! different targets never collide; it is removed if writing fails.
+use crate::OutputError;
+use std::fs::File;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+fn temp_path(path: &Path) -> PathBuf {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "output".to_owned());
+    path.with_file_name(format!(".{name}.tmp-{}", std::process::id()))
+}
+
+/// Write `path` atomically by calling `fill` on a temporary file, then renaming it into place.
+///
+/// Parent directories are created. On any error the temporary file is removed and `path` is
+/// left untouched.
+pub fn write_atomic_with<F>(path: &Path, fill: F) -> Result<(), OutputError>
+where
+    F: FnOnce(&mut File) -> Result<(), OutputError>,
+{
+    let io = |action: &'static str, source: std::io::Error| OutputError::Io {
+        path: path.to_path_buf(),
+        action,
+        source,
+    };
+    if let Some(parent) = path.parent() {
+        if !parent.as_os_str().is_empty() {
+            std::fs::create_dir_all(parent).map_err(|e| io("create directory", e))?;
+        }
+    }
+    let tmp = temp_path(path);
+    let result = (|| {
+        let mut file = File::create(&tmp).map_err(|e| io("create", e))?;
+        fill(&mut file)?;
+        file.flush().map_err(|e| io("write", e))?;
+        file.sync_all().map_err(|e| io("sync", e))?;
+        Ok(())
+    })();
+    if let Err(e) = result {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e);
+    }
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        io("rename", e)
+    })
+}
+
+/// Write `bytes` to `path` atomically.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
+    write_atomic_with(path, |file| {
+        file.write_all(bytes).map_err(|source| OutputError::Io {
+            path: path.to_path_buf(),
+            action: "write",
+            source,
+        })
+    })
+}

@@ -1,0 +1,66 @@
+//! `rockfrag bench`: the speed targets, measured (never asserted in tests).
+use crate::inputs::load_inputs;
+use rayon::prelude::*;
+use rockfrag_ims::{GroundMotion, ImSettings, SpectrumSettings};
+use std::time::{Duration, Instant};
+
+/// One benchmark result.
+#[derive(Debug, Clone)]
+pub struct BenchResult {
+    /// What was measured.
+    pub name: String,
+    /// Median wall time over the repeats.
+    pub median: Duration,
+    /// Fastest repeat.
+    pub min: Duration,
+    /// Units of work per repeat.
+    pub units: usize,
+}
+
+fn time<F: FnMut()>(repeats: usize, mut f: F) -> (Duration, Duration) {
+    let mut times: Vec<Duration> = (0..repeats.max(1))
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed()
+        })
+        .collect();
+    times.sort();
+    (times[times.len() / 2], times[0])
+}
+
+/// Run the benchmarks on the shipped records: full 5 % spectra at 100 periods of every shipped
+/// acceleration component (parallel, rayon's pool), and one record's intensity measures.
+pub fn bench(repeats: usize) -> anyhow::Result<Vec<BenchResult>> {
+    let inputs = load_inputs(&[rockfrag_catalogue::shipped_records_dir()])?;
+    let t = Instant::now();
+    let records: Vec<_> = inputs
+        .par_iter()
+        .filter(|i| i.file.quantity == rockfrag_records::Quantity::Acceleration)
+        .map(|i| i.record().cloned())
+        .collect::<Result<_, _>>()?;
+    let parse = t.elapsed();
+    let periods = rockfrag_ims::log_spaced_periods(0.02, 5.0, 100)?;
+    let settings = SpectrumSettings::new(periods.clone(), 0.05)?;
+    let mut out = vec![BenchResult { name: "read + parse all shipped acceleration files".into(), median: parse, min: parse, units: records.len() }];
+    let (median, min) = time(repeats, || {
+        let total: f64 = records
+            .par_iter()
+            .filter_map(|r| GroundMotion::new(&r.values, r.dt).ok())
+            .map(|m| rockfrag_ims::response_spectrum(&m, &settings).sa.iter().sum::<f64>())
+            .sum();
+        std::hint::black_box(total);
+    });
+    out.push(BenchResult { name: "spectra, 100 periods, 5 %, all shipped acceleration components".into(), median, min, units: records.len() });
+    let longest = records.iter().max_by_key(|r| r.values.len());
+    if let Some(r) = longest {
+        let ims = ImSettings::new(vec![0.176 * rockfrag_records::STANDARD_GRAVITY], SpectrumSettings::new(periods, 0.05)?)?;
+        let (median, min) = time(repeats, || {
+            if let Ok(m) = GroundMotion::new(&r.values, r.dt) {
+                std::hint::black_box(rockfrag_ims::compute(&m, &ims));
+            }
+        });
+        out.push(BenchResult { name: format!("all IMs + 100-period spectrum of the longest record ({} samples)", r.values.len()), median, min, units: 1 });
+    }
+    Ok(out)
+}

@@ -1,0 +1,47 @@
+//! The content-addressed cache of per-record stage results.
+//!
+//! Layout: `<out>/.rockfrag/cache/<stage>/<key[..2]>/<key>.json`. An entry is written atomically
+//! (temporary file + rename) and is immutable: the key is a hash of everything the value depends
+//! on, so a hit is always valid. A missing or unreadable entry is a miss, never an error.
+use anyhow::Context;
+use serde::{de::DeserializeOwned, Serialize};
+use std::path::{Path, PathBuf};
+
+/// Handle to a cache directory.
+#[derive(Debug, Clone)]
+pub struct Cache {
+    root: PathBuf,
+}
+
+impl Cache {
+    /// The cache under an output directory.
+    pub fn in_output_dir(out: &Path) -> Cache {
+        Cache {
+            root: out.join(".rockfrag").join("cache"),
+        }
+    }
+
+    fn entry(&self, stage: &str, key: &str) -> PathBuf {
+        let shard = key.get(..2).unwrap_or("00");
+        self.root.join(stage).join(shard).join(format!("{key}.json"))
+    }
+
+    /// The value stored under `stage`/`key`, if present and decodable.
+    pub fn get<T: DeserializeOwned>(&self, stage: &str, key: &str) -> Option<T> {
+        let text = std::fs::read(self.entry(stage, key)).ok()?;
+        serde_json::from_slice(&text).ok()
+    }
+
+    /// Whether an entry exists (without decoding it).
+    pub fn contains(&self, stage: &str, key: &str) -> bool {
+        self.entry(stage, key).is_file()
+    }
+
+    /// Store `value` under `stage`/`key`, atomically.
+    pub fn put<T: Serialize>(&self, stage: &str, key: &str, value: &T) -> anyhow::Result<()> {
+        let path = self.entry(stage, key);
+        let bytes = serde_json::to_vec(value).context("encoding a cache entry")?;
+        rockfrag_outputs::write_atomic(&path, &bytes)?;
+        Ok(())
+    }
+}

@@ -1,0 +1,204 @@
+//! The `rockfrag` command line.
+use anyhow::{bail, Context};
+use clap::{Parser, Subcommand};
+use rockfrag::progress::Progress;
+use rockfrag::run::{run, RunOptions};
+use rockfrag::study::{ImsParameters, SpectraParameters, Study, Threshold};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// rockfrag: seismic fragility of rocking structures with inerters.
+#[derive(Parser)]
+#[command(name = "rockfrag", version, about)]
+struct Cli {
+    /// Worker threads (default: all cores). Results do not depend on it.
+    #[arg(long, short = 'j', global = true)]
+    jobs: Option<usize>,
+    /// No progress bars.
+    #[arg(long, short = 'q', global = true)]
+    quiet: bool,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a study (default: the built-in study on the shipped records).
+    Run {
+        /// Study file (TOML).
+        #[arg(long)]
+        study: Option<PathBuf>,
+        /// Output directory.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Process the valid record files when some are invalid (they are listed, with reasons,
+        /// on stderr and in rejected_records.parquet).
+        #[arg(long)]
+        keep_going: bool,
+    },
+    /// Show whether each stage is fresh, and why not.
+    Status {
+        /// Study file (TOML).
+        #[arg(long)]
+        study: Option<PathBuf>,
+        /// Output directory.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+    /// Intensity measures of record files or folders (ad hoc, every component).
+    Ims {
+        /// Record files or folders.
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+        /// Spectral periods in s, comma separated (default: 100 log-spaced, 0.02-5 s).
+        #[arg(long, value_delimiter = ',')]
+        periods: Option<Vec<f64>>,
+        /// Damping ratio(s), comma separated.
+        #[arg(long, value_delimiter = ',', default_value = "0.05")]
+        damping: Vec<f64>,
+        /// Uniform-duration threshold(s) in g, comma separated (one t_uni column each).
+        #[arg(long = "threshold-g", value_delimiter = ',')]
+        threshold_g: Vec<f64>,
+        /// Process the valid files when some are invalid.
+        #[arg(long)]
+        keep_going: bool,
+    },
+    /// Catalogue coverage of a records folder (default: the shipped records).
+    Catalogue {
+        /// Records folder.
+        #[arg(long)]
+        records: Option<PathBuf>,
+    },
+    /// Measure the speed targets on the shipped records.
+    Bench {
+        /// Repeats per benchmark.
+        #[arg(long, default_value_t = 5)]
+        repeats: usize,
+    },
+}
+
+fn load_study(path: &Option<PathBuf>) -> anyhow::Result<Study> {
+    Ok(match path {
+        Some(p) => Study::load(p)?,
+        None => Study::builtin_default()?,
+    })
+}
+
+fn threshold_name(g: f64) -> String {
+    format!("{g}g").replace('.', "p").replace('-', "m")
+}
+
+fn print_report(report: &rockfrag::run::RunReport, out: &std::path::Path) {
+    for r in &report.rejected {
+        eprintln!("rejected: {r}");
+    }
+    println!(
+        "{} input files, {} records selected, {} rejected",
+        report.inputs,
+        report.selected,
+        report.rejected.len()
+    );
+    for s in &report.stages {
+        if s.wrote {
+            println!("  {:<8} written ({} computed, {} cached)", s.name, s.counts.computed, s.counts.cached);
+        } else {
+            println!("  {:<8} fresh (nothing to do)", s.name);
+        }
+    }
+    println!("outputs in {}", out.display());
+}
+
+fn real_main(cli: Cli) -> anyhow::Result<()> {
+    if let Some(jobs) = cli.jobs {
+        if jobs == 0 {
+            bail!("--jobs must be at least 1");
+        }
+        rayon::ThreadPoolBuilder::new().num_threads(jobs).build_global().context("configuring the thread pool")?;
+    }
+    let progress = Progress::new(cli.quiet);
+    match cli.command {
+        Command::Run { study, out, keep_going } => {
+            let study = load_study(&study)?;
+            let report = run(&study, &RunOptions { out: out.clone(), keep_going, progress })?;
+            print_report(&report, &out);
+        }
+        Command::Status { study, out } => {
+            let study = load_study(&study)?;
+            for s in rockfrag::status::status(&study, &out)? {
+                if s.is_fresh() {
+                    println!("{:<8} fresh", s.name);
+                } else {
+                    println!("{:<8} stale", s.name);
+                    for r in &s.reasons {
+                        println!("         - {r}");
+                    }
+                }
+            }
+        }
+        Command::Ims { paths, out, periods, damping, threshold_g, keep_going } => {
+            let periods_s = match periods {
+                Some(p) => p,
+                None => rockfrag_ims::log_spaced_periods(0.02, 5.0, 100)?,
+            };
+            for &xi in &damping {
+                rockfrag_ims::SpectrumSettings::new(periods_s.clone(), xi).context("--periods/--damping")?;
+            }
+            let mut t_uni = Vec::new();
+            for g in threshold_g {
+                if !(g.is_finite() && g > 0.0) {
+                    bail!("--threshold-g must be > 0, got {g}");
+                }
+                t_uni.push(Threshold { name: threshold_name(g), rule: "fixed".to_owned(), threshold_g: g });
+            }
+            let study = Study::ad_hoc(paths, ImsParameters { t_uni, sa: Vec::new() }, SpectraParameters { periods_s, damping });
+            let report = run(&study, &RunOptions { out: out.clone(), keep_going, progress })?;
+            print_report(&report, &out);
+        }
+        Command::Catalogue { records } => {
+            let dir = records.unwrap_or_else(rockfrag_catalogue::shipped_records_dir);
+            let catalogue = rockfrag_catalogue::Catalogue::shipped()?;
+            let inputs = rockfrag::inputs::load_inputs(&[dir.clone()])?;
+            let mut found = Vec::new();
+            for input in inputs.iter().filter(|i| i.file.quantity == rockfrag_records::Quantity::Acceleration) {
+                match input.record() {
+                    Ok(r) => {
+                        let m = catalogue.match_record(input.file.rsn_from_name, Some(&r.header));
+                        found.push(rockfrag_catalogue::FoundRecord {
+                            record_id: input.file.record_id.clone(),
+                            rsn: m.rsn(),
+                            unmatched_reason: match &m {
+                                rockfrag_catalogue::MatchOutcome::Unmatched(why) => Some(why.clone()),
+                                _ => None,
+                            },
+                            orientation: rockfrag_catalogue::orientation_of(r.header.component.as_deref(), &input.file.record_id),
+                        });
+                    }
+                    Err(e) => eprintln!("unreadable: {e}"),
+                }
+            }
+            println!("{}: {} acceleration record files", dir.display(), found.len());
+            print!("{}", catalogue.coverage(&found));
+        }
+        Command::Bench { repeats } => {
+            println!("rockfrag bench on {} thread(s)", rayon::current_num_threads());
+            for b in rockfrag::bench::bench(repeats)? {
+                println!("{:<75} median {:>9.3} ms  min {:>9.3} ms  ({} units)", b.name, b.median.as_secs_f64() * 1e3, b.min.as_secs_f64() * 1e3, b.units);
+            }
+        }
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match real_main(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,216 @@
+//! Stage keys of a study, computed without doing the work (shared by `run` and `status`).
+use crate::hash::{sha256_hex, stage_key};
+use crate::inputs::InputFile;
+use crate::stages::{unit_key, PerRecordStage, RecordSummary, RecordsStage};
+use crate::state::{OutputState, RunState, StageState};
+use crate::study::Study;
+use rockfrag_catalogue::{orientation_of, Catalogue, MatchOutcome, Orientation};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// A record selected for the study's analysis stages.
+#[derive(Debug, Clone)]
+pub struct SelectedRecord {
+    /// Index into the inputs.
+    pub input: usize,
+    /// Record id.
+    pub record_id: String,
+    /// Records-stage unit key.
+    pub unit_key: String,
+    /// Header summary.
+    pub summary: RecordSummary,
+    /// Catalogue match.
+    pub matched: MatchOutcome,
+    /// H or V.
+    pub orientation: Orientation,
+}
+
+/// The records stage's plan: which inputs are selected, and the stage key.
+#[derive(Debug, Clone)]
+pub struct RecordsPlan {
+    /// Selected acceleration records, in record-id order.
+    pub selected: Vec<SelectedRecord>,
+    /// Manifest status of every input (`used`, `excluded`, `rejected`), in input order.
+    pub input_status: Vec<&'static str>,
+    /// Expected stage state (outputs filled after writing).
+    pub state: StageState,
+}
+
+/// SHA-256 of the catalogue text the study matches against.
+pub fn catalogue_sha256() -> String {
+    sha256_hex(rockfrag_catalogue::SHIPPED_CATALOGUE_CSV.as_bytes())
+}
+
+/// Plan the records stage from the inputs and their summaries (`None` = invalid file).
+pub fn plan_records(study: &Study, catalogue: &Catalogue, inputs: &[InputFile], summaries: &[Option<RecordSummary>]) -> RecordsPlan {
+    let params = serde_json::json!({
+        "selection": study.selection,
+        "catalogue_sha256": catalogue_sha256(),
+    });
+    let mut selected = Vec::new();
+    let mut input_status = Vec::with_capacity(inputs.len());
+    let mut units = BTreeMap::new();
+    for (i, (input, summary)) in inputs.iter().zip(summaries).enumerate() {
+        let file_key = format!("{}", input.file.file_name);
+        let key = RecordsStage::unit_key(input);
+        let Some(summary) = summary else {
+            units.insert(file_key, format!("rejected:{key}"));
+            input_status.push("rejected");
+            continue;
+        };
+        units.insert(file_key, key.clone());
+        if summary.quantity != "acceleration" {
+            input_status.push("excluded");
+            continue;
+        }
+        let header = rockfrag_records::Header {
+            dialect: rockfrag_records::Dialect::Other,
+            title: String::new(),
+            line2: String::new(),
+            event: summary.event.clone(),
+            date: summary.date.clone(),
+            station: summary.station.clone(),
+            component: summary.component.clone(),
+            line3: String::new(),
+            npts: summary.npts as usize,
+            dt: summary.dt_s,
+        };
+        let matched = catalogue.match_record(input.file.rsn_from_name, Some(&header));
+        let in_set = matched.rsn().and_then(|r| catalogue.get(r)).map(|e| e.in_thesis_set);
+        let orientation = orientation_of(summary.component.as_deref(), &input.file.record_id);
+        if study.selection.accepts(matched.rsn(), in_set, orientation) {
+            input_status.push("used");
+            selected.push(SelectedRecord {
+                input: i,
+                record_id: input.file.record_id.clone(),
+                unit_key: key,
+                summary: summary.clone(),
+                matched,
+                orientation,
+            });
+        } else {
+            input_status.push("excluded");
+        }
+    }
+    let selected_ids: Vec<String> = selected.iter().map(|s| format!("{}:{}", s.record_id, s.unit_key)).collect();
+    let mut upstream: Vec<&str> = units.values().map(String::as_str).collect();
+    upstream.extend(selected_ids.iter().map(String::as_str));
+    let key = stage_key(RecordsStage::NAME, RecordsStage::VERSION, &params, &upstream);
+    RecordsPlan {
+        selected,
+        input_status,
+        state: StageState {
+            version: RecordsStage::VERSION,
+            key,
+            params,
+            upstream: BTreeMap::new(),
+            units,
+            outputs: BTreeMap::new(),
+        },
+    }
+}
+
+/// Plan a per-record stage over the selected records.
+pub fn plan_per_record<S: PerRecordStage>(stage: &S, records: &RecordsPlan) -> (Vec<String>, StageState) {
+    let unit_keys: Vec<String> = records.selected.iter().map(|s| unit_key(stage, &s.unit_key)).collect();
+    let units: BTreeMap<String, String> = records
+        .selected
+        .iter()
+        .zip(&unit_keys)
+        .map(|(s, k)| (s.record_id.clone(), k.clone()))
+        .collect();
+    let mut upstream_keys = vec![records.state.key.as_str()];
+    upstream_keys.extend(unit_keys.iter().map(String::as_str));
+    let params = stage.params();
+    let key = stage_key(S::NAME, S::VERSION, &params, &upstream_keys);
+    let state = StageState {
+        version: S::VERSION,
+        key,
+        params,
+        upstream: BTreeMap::from([(RecordsStage::NAME.to_owned(), records.state.key.clone())]),
+        units,
+        outputs: BTreeMap::new(),
+    };
+    (unit_keys, state)
+}
+
+/// Whether the outputs recorded for a stage are present and unmodified.
+pub fn outputs_intact(out: &Path, outputs: &BTreeMap<String, OutputState>) -> Result<(), String> {
+    for (file, expected) in outputs {
+        match std::fs::read(out.join(file)) {
+            Err(_) => return Err(format!("output `{file}` is missing")),
+            Ok(bytes) if sha256_hex(&bytes) != expected.sha256 => {
+                return Err(format!("output `{file}` was modified after it was written"))
+            }
+            Ok(_) => {}
+        }
+    }
+    Ok(())
+}
+
+fn list(items: &[String]) -> String {
+    const SHOWN: usize = 5;
+    let mut s = items.iter().take(SHOWN).cloned().collect::<Vec<_>>().join(", ");
+    if items.len() > SHOWN {
+        s.push_str(&format!(" and {} more", items.len() - SHOWN));
+    }
+    s
+}
+
+/// Why a stage whose expected state is `new` is stale given `state`, or empty when fresh.
+pub fn stale_reasons(name: &str, new: &StageState, state: &RunState, out: &Path, expected_outputs: &[&str]) -> Vec<String> {
+    let Some(old) = state.stages.get(name) else {
+        return vec!["never run in this output directory".to_owned()];
+    };
+    if old.key == new.key {
+        return match outputs_intact(out, &old.outputs) {
+            Err(why) => vec![why],
+            Ok(()) if expected_outputs.iter().any(|f| !old.outputs.contains_key(*f)) => {
+                vec!["an expected output was never recorded".to_owned()]
+            }
+            Ok(()) => Vec::new(),
+        };
+    }
+    let mut reasons = Vec::new();
+    if old.version != new.version {
+        reasons.push(format!("stage code version changed ({} -> {})", old.version, new.version));
+    }
+    if let (Some(o), Some(n)) = (old.params.as_object(), new.params.as_object()) {
+        for (k, v) in n {
+            match o.get(k) {
+                Some(ov) if ov == v => {}
+                Some(ov) => reasons.push(format!("parameter `{k}` changed: {ov} -> {v}")),
+                None => reasons.push(format!("parameter `{k}` added: {v}")),
+            }
+        }
+        for k in o.keys().filter(|k| !n.contains_key(*k)) {
+            reasons.push(format!("parameter `{k}` removed"));
+        }
+    }
+    for (up, key) in &new.upstream {
+        if old.upstream.get(up) != Some(key) {
+            reasons.push(format!("upstream stage `{up}` changed"));
+        }
+    }
+    let added: Vec<String> = new.units.keys().filter(|k| !old.units.contains_key(*k)).cloned().collect();
+    let removed: Vec<String> = old.units.keys().filter(|k| !new.units.contains_key(*k)).cloned().collect();
+    let changed: Vec<String> = new
+        .units
+        .iter()
+        .filter(|(k, v)| old.units.get(*k).is_some_and(|ov| ov != *v))
+        .map(|(k, _)| k.clone())
+        .collect();
+    if !added.is_empty() {
+        reasons.push(format!("{} record(s) added: {}", added.len(), list(&added)));
+    }
+    if !removed.is_empty() {
+        reasons.push(format!("{} record(s) removed: {}", removed.len(), list(&removed)));
+    }
+    if !changed.is_empty() {
+        reasons.push(format!("{} record(s) changed: {}", changed.len(), list(&changed)));
+    }
+    if reasons.is_empty() {
+        reasons.push("inputs changed".to_owned());
+    }
+    reasons
+}

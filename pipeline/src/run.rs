@@ -1,0 +1,312 @@
+//! `rockfrag run`: execute the stage graph of a study into an output directory.
+use crate::cache::Cache;
+use crate::inputs::{load_inputs, InputFile};
+use crate::plan::{self, RecordsPlan, SelectedRecord};
+use crate::progress::Progress;
+use crate::stages::{execute, ExecutionCounts, ImsStage, PerRecordStage, RecordsStage, SpectraStage, Unit, GRAPH};
+use crate::state::{OutputState, RunState, StageState};
+use crate::study::Study;
+use anyhow::{bail, Context};
+use rockfrag_catalogue::Catalogue;
+use rockfrag_outputs::tables::intensity_measures::{intensity_measures_table, ImRow, PeriodColumn, ThresholdColumn};
+use rockfrag_outputs::tables::records::{records_table, CatalogueFields, RecordRow};
+use rockfrag_outputs::tables::rejected::{rejected_table, RejectedRow};
+use rockfrag_outputs::tables::spectra::{spectra_table, SpectrumRow};
+use rockfrag_outputs::{InputEntry, RunManifest, StageEntry, Table, TableEntry};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// Options of a run.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    /// Output directory.
+    pub out: PathBuf,
+    /// Process the valid files when some are invalid (default: reject the batch).
+    pub keep_going: bool,
+    /// Progress policy.
+    pub progress: Progress,
+}
+
+/// What a stage did in a run.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct StageReport {
+    /// Stage name.
+    pub name: &'static str,
+    /// False when its outputs were already up to date (no work at all).
+    pub wrote: bool,
+    /// Units from the cache / computed.
+    pub counts: ExecutionCounts,
+}
+
+/// Summary of a run.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RunReport {
+    /// Input files found.
+    pub inputs: usize,
+    /// Records selected.
+    pub selected: usize,
+    /// Files rejected (only with `keep_going`), with reasons.
+    pub rejected: Vec<String>,
+    /// Per stage.
+    pub stages: Vec<StageReport>,
+}
+
+fn display_reason(err: &rockfrag_records::RecordError, file_name: &str) -> String {
+    let text = err.to_string();
+    let shown = err.path().display().to_string();
+    text.strip_prefix(&shown).map(|rest| format!("{file_name}{rest}")).unwrap_or(text)
+}
+
+/// Write the stage's tables unless its key and outputs are already current; then record the
+/// new state (key last).
+fn write_stage(out: &Path, run_state: &mut RunState, name: &str, mut state: StageState, tables: impl FnOnce() -> anyhow::Result<Vec<Table>>) -> anyhow::Result<bool> {
+    let expected: Vec<&str> = GRAPH.iter().find(|n| n.name == name).map(|n| n.outputs.to_vec()).unwrap_or_default();
+    if plan::stale_reasons(name, &state, run_state, out, &expected).is_empty() {
+        return Ok(false);
+    }
+    for table in tables()? {
+        let file = format!("{}.parquet", table.name);
+        let path = out.join(&file);
+        let bytes = rockfrag_outputs::table_to_parquet_bytes(&table, &path)?;
+        rockfrag_outputs::write_atomic(&path, &bytes)?;
+        state.outputs.insert(
+            file,
+            OutputState {
+                sha256: crate::hash::sha256_hex(&bytes),
+                rows: table.num_rows() as u64,
+            },
+        );
+    }
+    run_state.stages.insert(name.to_owned(), state);
+    run_state.save(out)?;
+    Ok(true)
+}
+
+fn record_row(input: &InputFile, s: &SelectedRecord, catalogue: &Catalogue) -> RecordRow {
+    let entry = s.matched.rsn().and_then(|r| catalogue.get(r));
+    RecordRow {
+        record_id: s.record_id.clone(),
+        file: input.file.file_name.clone(),
+        file_sha256: input.sha256.clone(),
+        quantity: s.summary.quantity.clone(),
+        dialect: s.summary.dialect.clone(),
+        rsn: s.matched.rsn().map(i64::from),
+        event: s.summary.event.clone(),
+        date: s.summary.date.clone(),
+        station: s.summary.station.clone(),
+        component: s.summary.component.clone(),
+        orientation: s.orientation.code().to_owned(),
+        dt_s: s.summary.dt_s,
+        npts: s.summary.npts,
+        duration_s: s.summary.duration_s,
+        catalogue: entry.map(|e| CatalogueFields {
+            in_thesis_set: e.in_thesis_set,
+            earthquake: e.earthquake.clone(),
+            year: i64::from(e.year),
+            station: e.station.clone(),
+            magnitude: e.magnitude,
+            rrup_km: e.rrup_km,
+            rhypo_km: e.rhypo_km,
+            tp_s: e.tp_s,
+            pulse_pgv_m_s: e.pgv_cm_s / 100.0,
+            pulse_orientation_north_deg: e.orientation_wrt_north_deg,
+            pulse_orientation_fault_parallel_deg: e.orientation_wrt_fault_parallel_deg,
+            fault_normal_pulse: e.fault_normal_pulse,
+            directivity_effect: e.directivity_effect,
+        }),
+    }
+}
+
+/// Run a per-record stage if stale, building its table from cached or computed units.
+fn run_per_record<S: PerRecordStage>(
+    stage: &S,
+    inputs: &[InputFile],
+    records: &RecordsPlan,
+    out: &Path,
+    cache: &Cache,
+    progress: &Progress,
+    run_state: &mut RunState,
+    build: impl FnOnce(&[SelectedRecord], Vec<S::Output>) -> Vec<Table>,
+) -> anyhow::Result<StageReport> {
+    let (_, state) = plan::plan_per_record(stage, records);
+    let mut counts = ExecutionCounts::default();
+    let wrote = write_stage(out, run_state, S::NAME, state, || {
+        let units: Vec<Unit<'_>> = records
+            .selected
+            .iter()
+            .map(|s| Unit {
+                record_id: &s.record_id,
+                upstream_key: &s.unit_key,
+                input: &inputs[s.input],
+            })
+            .collect();
+        let (values, c) = execute(stage, &units, cache, progress)?;
+        counts = c;
+        Ok(build(&records.selected, values.into_iter().map(|(_, v)| v).collect()))
+    })?;
+    Ok(StageReport {
+        name: S::NAME,
+        wrote,
+        counts,
+    })
+}
+
+/// Run `study` into `options.out`.
+pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
+    let out = &options.out;
+    let catalogue = Catalogue::shipped()?;
+    let inputs = load_inputs(&study.record_paths)?;
+    if inputs.is_empty() {
+        bail!(
+            "no PEER record files (.AT2/.VT2/.DT2, optionally .gz) found in {}",
+            study.record_paths.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
+        );
+    }
+    let cache = Cache::in_output_dir(out);
+
+    // records: validate everything before writing anything
+    let ingested = RecordsStage::run(&inputs, &cache);
+    let mut rejected = Vec::new();
+    let mut rejected_rows = Vec::new();
+    for (input, (_, result)) in inputs.iter().zip(&ingested) {
+        if let Err(e) = result {
+            rejected.push(e.to_string());
+            rejected_rows.push(RejectedRow {
+                file: input.file.file_name.clone(),
+                line: e.line().map(|l| l as i64),
+                reason: display_reason(e, &input.file.file_name),
+            });
+        }
+    }
+    if !rejected.is_empty() && !options.keep_going {
+        bail!(
+            "{} invalid record file(s); nothing was written (use --keep-going to process the valid files):\n  {}",
+            rejected.len(),
+            rejected.join("\n  ")
+        );
+    }
+    RecordsStage::store(&ingested, &cache)?;
+    let summaries: Vec<_> = ingested.into_iter().map(|(_, r)| r.ok().map(|(s, _)| s)).collect();
+    let records = plan::plan_records(study, &catalogue, &inputs, &summaries);
+    if records.selected.is_empty() {
+        bail!("the study's selection keeps no acceleration record of the {} input files", inputs.len());
+    }
+
+    let mut run_state = RunState::load(out);
+    let mut stages = Vec::new();
+    let wrote = write_stage(out, &mut run_state, RecordsStage::NAME, records.state.clone(), || {
+        let rows: Vec<RecordRow> = records.selected.iter().map(|s| record_row(&inputs[s.input], s, &catalogue)).collect();
+        Ok(vec![records_table(&rows), rejected_table(&rejected_rows)])
+    })?;
+    let parsed = summaries.iter().filter(|s| s.is_some()).count();
+    stages.push(StageReport {
+        name: RecordsStage::NAME,
+        wrote,
+        counts: ExecutionCounts { cached: 0, computed: parsed },
+    });
+
+    let ims = ImsStage { params: study.ims.clone() };
+    let thresholds: Vec<ThresholdColumn> = study
+        .ims
+        .t_uni
+        .iter()
+        .map(|t| ThresholdColumn { name: t.name.clone(), threshold_g: t.threshold_g })
+        .collect();
+    let periods: Vec<PeriodColumn> = study
+        .ims
+        .sa
+        .iter()
+        .map(|s| PeriodColumn { name: s.name.clone(), period_s: s.period_s, damping: s.damping })
+        .collect();
+    stages.push(run_per_record(&ims, &inputs, &records, out, &cache, &options.progress, &mut run_state, |selected, values| {
+        let rows: Vec<ImRow> = selected
+            .iter()
+            .zip(values)
+            .map(|(s, v)| ImRow {
+                record_id: s.record_id.clone(),
+                pga_g: v.pga_g,
+                pgv_m_s: v.pgv_m_s,
+                pgd_m: v.pgd_m,
+                arias_m_s: v.arias_m_s,
+                cav_m_s: v.cav_m_s,
+                d5_95_s: v.d5_95_s,
+                t_uni_s: v.t_uni_s,
+                sa_g: v.sa_g,
+            })
+            .collect();
+        vec![intensity_measures_table(&rows, &thresholds, &periods)]
+    })?);
+
+    let spectra = SpectraStage { params: study.spectra.clone() };
+    stages.push(run_per_record(&spectra, &inputs, &records, out, &cache, &options.progress, &mut run_state, |selected, values| {
+        let mut rows = Vec::new();
+        for (s, v) in selected.iter().zip(values) {
+            for i in 0..v.period_s.len() {
+                rows.push(SpectrumRow {
+                    record_id: s.record_id.clone(),
+                    damping: v.damping[i],
+                    period_s: v.period_s[i],
+                    sa_g: v.sa_g[i],
+                    sd_m: v.sd_m[i],
+                    psv_m_s: v.psv_m_s[i],
+                });
+            }
+        }
+        vec![spectra_table(&rows)]
+    })?);
+
+    write_manifest(study, out, &inputs, &records, &run_state)?;
+    Ok(RunReport {
+        inputs: inputs.len(),
+        selected: records.selected.len(),
+        rejected,
+        stages,
+    })
+}
+
+fn write_manifest(study: &Study, out: &Path, inputs: &[InputFile], records: &RecordsPlan, run_state: &RunState) -> anyhow::Result<()> {
+    let mut tables = Vec::new();
+    let mut stage_entries = Vec::new();
+    for node in GRAPH {
+        if let Some(s) = run_state.stages.get(node.name) {
+            stage_entries.push(StageEntry { name: node.name.to_owned(), version: s.version, key: s.key.clone() });
+            for (file, o) in &s.outputs {
+                tables.push(TableEntry { file: file.clone(), rows: o.rows, sha256: o.sha256.clone(), stage_key: s.key.clone() });
+            }
+        }
+    }
+    tables.sort_by(|a, b| a.file.cmp(&b.file));
+    let manifest = RunManifest {
+        rockfrag_version: env!("CARGO_PKG_VERSION").to_owned(),
+        study: study.name.clone(),
+        study_sha256: study.text_sha256.clone(),
+        parameters: study.parameters_json(),
+        versions: BTreeMap::from([
+            ("rockfrag".to_owned(), env!("CARGO_PKG_VERSION").to_owned()),
+            ("rockfrag-records".to_owned(), env!("CARGO_PKG_VERSION").to_owned()),
+            ("rockfrag-ims".to_owned(), env!("CARGO_PKG_VERSION").to_owned()),
+            ("rockfrag-outputs".to_owned(), env!("CARGO_PKG_VERSION").to_owned()),
+            ("parquet-created-by".to_owned(), rockfrag_outputs::CREATED_BY.to_owned()),
+        ]),
+        stages: stage_entries,
+        inputs: inputs
+            .iter()
+            .zip(&records.input_status)
+            .map(|(i, status)| InputEntry {
+                file: i.file.file_name.clone(),
+                sha256: i.sha256.clone(),
+                bytes: i.bytes.len() as u64,
+                status: (*status).to_owned(),
+            })
+            .collect(),
+        tables,
+    };
+    let path = out.join("manifest.json");
+    if let Ok(existing) = RunManifest::read(&path) {
+        if existing == manifest {
+            return Ok(());
+        }
+    }
+    manifest.write(&path).context("writing the run manifest")?;
+    Ok(())
+}

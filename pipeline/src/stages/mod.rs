@@ -1,0 +1,139 @@
+//! The stage graph and the per-record executor.
+//!
+//! ```text
+//!   record files ──► records ──► ims      ──► intensity_measures.parquet
+//!                       │    └──► spectra  ──► spectra.parquet
+//!                       └──► records.parquet, rejected_records.parquet
+//! ```
+//! Every stage has a name, a code version (bumped when its results would change) and JSON
+//! parameters. Work that is per record is cached per record under a *unit key*
+//! `H(stage, version, params, upstream unit key)`; the stage key is
+//! `H(stage, version, params, upstream stage keys, all unit keys)`. Adding one record therefore
+//! recomputes only that record, and changing a stage's parameters recomputes only that stage
+//! and what depends on it.
+mod ims_stage;
+mod records_stage;
+mod spectra_stage;
+
+pub use ims_stage::ImsStage;
+pub use records_stage::{RecordSummary, RecordsStage};
+pub use spectra_stage::SpectraStage;
+
+use crate::cache::Cache;
+use crate::hash::stage_key;
+use crate::progress::Progress;
+use rayon::prelude::*;
+use serde::{de::DeserializeOwned, Serialize};
+
+/// A node of the stage graph.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StageNode {
+    /// Stage name (also its cache folder).
+    pub name: &'static str,
+    /// Code version.
+    pub version: u32,
+    /// Stages it reads.
+    pub depends_on: &'static [&'static str],
+    /// Tables it writes.
+    pub outputs: &'static [&'static str],
+}
+
+/// The stage graph in execution (topological) order.
+pub const GRAPH: &[StageNode] = &[
+    StageNode {
+        name: RecordsStage::NAME,
+        version: RecordsStage::VERSION,
+        depends_on: &[],
+        outputs: &["records.parquet", "rejected_records.parquet"],
+    },
+    StageNode {
+        name: ImsStage::NAME,
+        version: ImsStage::VERSION,
+        depends_on: &[RecordsStage::NAME],
+        outputs: &["intensity_measures.parquet"],
+    },
+    StageNode {
+        name: SpectraStage::NAME,
+        version: SpectraStage::VERSION,
+        depends_on: &[RecordsStage::NAME],
+        outputs: &["spectra.parquet"],
+    },
+];
+
+/// A stage whose work is one independent computation per record.
+pub trait PerRecordStage: Sync {
+    /// Stage name.
+    const NAME: &'static str;
+    /// Code version.
+    const VERSION: u32;
+    /// What is cached per record.
+    type Output: Serialize + DeserializeOwned + Send;
+    /// Parameters entering the key.
+    fn params(&self) -> serde_json::Value;
+    /// The computation for one record.
+    fn compute(&self, record: &rockfrag_records::Record) -> anyhow::Result<Self::Output>;
+}
+
+/// Unit key of a per-record stage for a record whose upstream unit key is `upstream`.
+pub fn unit_key<S: PerRecordStage>(stage: &S, upstream: &str) -> String {
+    stage_key(S::NAME, S::VERSION, &stage.params(), &[upstream])
+}
+
+/// One unit of work: record id, upstream unit key, and a way to get the record.
+pub struct Unit<'a> {
+    /// Record id.
+    pub record_id: &'a str,
+    /// Upstream (records-stage) unit key.
+    pub upstream_key: &'a str,
+    /// The input, parsed on demand.
+    pub input: &'a crate::inputs::InputFile,
+}
+
+/// Counts of a stage execution.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ExecutionCounts {
+    /// Units taken from the cache.
+    pub cached: usize,
+    /// Units computed.
+    pub computed: usize,
+}
+
+/// Run a per-record stage over `units` in parallel, cache-first. Results keep `units` order, so
+/// the output never depends on the thread count. Each computed unit is cached as soon as it is
+/// done, so work finished before an interruption is kept.
+pub fn execute<S: PerRecordStage>(
+    stage: &S,
+    units: &[Unit<'_>],
+    cache: &Cache,
+    progress: &Progress,
+) -> anyhow::Result<(Vec<(String, S::Output)>, ExecutionCounts)> {
+    let bar = progress.bar(S::NAME, units.len());
+    let results: Vec<anyhow::Result<(String, S::Output, bool)>> = units
+        .par_iter()
+        .map(|unit| {
+            let key = unit_key(stage, unit.upstream_key);
+            if let Some(value) = cache.get::<S::Output>(S::NAME, &key) {
+                bar.inc(1);
+                return Ok((key, value, true));
+            }
+            let record = unit.input.record()?;
+            let value = stage.compute(record).map_err(|e| e.context(format!("stage `{}`, record `{}`", S::NAME, unit.record_id)))?;
+            cache.put(S::NAME, &key, &value)?;
+            bar.inc(1);
+            Ok((key, value, false))
+        })
+        .collect();
+    bar.finish_and_clear();
+    let mut counts = ExecutionCounts::default();
+    let mut out = Vec::with_capacity(results.len());
+    for r in results {
+        let (key, value, hit) = r?;
+        if hit {
+            counts.cached += 1;
+        } else {
+            counts.computed += 1;
+        }
+        out.push((key, value));
+    }
+    Ok((out, counts))
+}

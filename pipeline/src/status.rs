@@ -1,0 +1,75 @@
+//! `rockfrag status`: is each stage fresh, and if not, why.
+use crate::cache::Cache;
+use crate::inputs::load_inputs;
+use crate::plan;
+use crate::stages::{ImsStage, PerRecordStage, RecordSummary, RecordsStage, SpectraStage, GRAPH};
+use crate::state::RunState;
+use crate::study::Study;
+use rockfrag_catalogue::Catalogue;
+use std::path::Path;
+
+/// Freshness of one stage.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct StageStatus {
+    /// Stage name.
+    pub name: &'static str,
+    /// Why it would rerun; empty when fresh.
+    pub reasons: Vec<String>,
+}
+
+impl StageStatus {
+    /// True when `rockfrag run` would do no work for this stage.
+    pub fn is_fresh(&self) -> bool {
+        self.reasons.is_empty()
+    }
+}
+
+fn outputs_of(name: &str) -> Vec<&'static str> {
+    GRAPH.iter().find(|n| n.name == name).map(|n| n.outputs.to_vec()).unwrap_or_default()
+}
+
+/// Status of every stage of `study` in `out`, without computing anything.
+pub fn status(study: &Study, out: &Path) -> anyhow::Result<Vec<StageStatus>> {
+    let catalogue = Catalogue::shipped()?;
+    let inputs = load_inputs(&study.record_paths)?;
+    let cache = Cache::in_output_dir(out);
+    let state = RunState::load(out);
+    let summaries: Vec<Option<RecordSummary>> = inputs
+        .iter()
+        .map(|i| cache.get::<RecordSummary>(RecordsStage::NAME, &RecordsStage::unit_key(i)))
+        .collect();
+    let unread: Vec<String> = inputs
+        .iter()
+        .zip(&summaries)
+        .filter(|(_, s)| s.is_none())
+        .map(|(i, _)| i.file.file_name.clone())
+        .collect();
+    if !unread.is_empty() {
+        let mut shown = unread.iter().take(5).cloned().collect::<Vec<_>>().join(", ");
+        if unread.len() > 5 {
+            shown.push_str(&format!(" and {} more", unread.len() - 5));
+        }
+        let first = StageStatus {
+            name: RecordsStage::NAME,
+            reasons: vec![format!("{} input file(s) new, changed or never read: {shown}", unread.len())],
+        };
+        let mut all = vec![first];
+        for node in GRAPH.iter().skip(1) {
+            all.push(StageStatus { name: node.name, reasons: vec!["upstream stage `records` is stale".to_owned()] });
+        }
+        return Ok(all);
+    }
+    let records = plan::plan_records(study, &catalogue, &inputs, &summaries);
+    let mut all = vec![StageStatus {
+        name: RecordsStage::NAME,
+        reasons: plan::stale_reasons(RecordsStage::NAME, &records.state, &state, out, &outputs_of(RecordsStage::NAME)),
+    }];
+    let (_, ims) = plan::plan_per_record(&ImsStage { params: study.ims.clone() }, &records);
+    all.push(StageStatus { name: ImsStage::NAME, reasons: plan::stale_reasons(ImsStage::NAME, &ims, &state, out, &outputs_of(ImsStage::NAME)) });
+    let (_, spectra) = plan::plan_per_record(&SpectraStage { params: study.spectra.clone() }, &records);
+    all.push(StageStatus {
+        name: SpectraStage::NAME,
+        reasons: plan::stale_reasons(SpectraStage::NAME, &spectra, &state, out, &outputs_of(SpectraStage::NAME)),
+    });
+    Ok(all)
+}

@@ -1,0 +1,356 @@
+//! Study files (TOML): which records, which selection, which intensity measures.
+//!
+//! A study is read from a TOML file (or the built-in default, `studies/default.toml`) and
+//! *resolved*: record paths made absolute relative to the study file (`@shipped` = the records
+//! rockfrag ships), period grids expanded, uplift thresholds computed from the structure they
+//! belong to. Stage parameters (and so cache keys) are taken from the resolved study only.
+use rockfrag_catalogue::{ComponentFilter, Selection};
+use rockfrag_records::STANDARD_GRAVITY;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// The built-in default study (thesis record set on the shipped records).
+pub const DEFAULT_STUDY_TOML: &str = include_str!("../studies/default.toml");
+
+/// Error in a study file: names the file and, for TOML syntax, the line.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum StudyError {
+    /// The file could not be read.
+    #[error("{path}: cannot read study file: {source}")]
+    Io {
+        /// Study file.
+        path: String,
+        /// Underlying error.
+        source: std::io::Error,
+    },
+    /// TOML syntax or an unknown/mistyped key (the message carries line and column).
+    #[error("{path}: {message}")]
+    Syntax {
+        /// Study file.
+        path: String,
+        /// Parser message with line and column.
+        message: String,
+    },
+    /// A value is out of range or inconsistent.
+    #[error("{path}: `{key}`: {message}")]
+    Invalid {
+        /// Study file.
+        path: String,
+        /// Dotted key of the offending entry.
+        key: String,
+        /// What is wrong, with the offending value.
+        message: String,
+    },
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StudyFile {
+    study: StudySection,
+    #[serde(default)]
+    selection: Selection,
+    #[serde(default)]
+    ims: ImsSection,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StudySection {
+    name: String,
+    records: Vec<String>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ImsSection {
+    #[serde(default)]
+    spectrum: SpectrumSection,
+    #[serde(default)]
+    t_uni: Vec<ThresholdEntry>,
+    #[serde(default)]
+    sa: Vec<SaEntry>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SpectrumSection {
+    periods_s: Option<Vec<f64>>,
+    log_periods: Option<LogPeriods>,
+    damping: Option<Vec<f64>>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LogPeriods {
+    min_s: f64,
+    max_s: f64,
+    count: usize,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ThresholdEntry {
+    name: String,
+    rule: String,
+    threshold_g: Option<f64>,
+    alpha_deg: Option<f64>,
+    p0_over_w: Option<f64>,
+    m_ratio: Option<f64>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SaEntry {
+    name: String,
+    period_s: f64,
+    #[serde(default = "default_damping")]
+    damping: f64,
+}
+
+fn default_damping() -> f64 {
+    0.05
+}
+
+/// A uniform-duration threshold, resolved to an acceleration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Threshold {
+    /// Column name part (`t_uni_<name>_s`).
+    pub name: String,
+    /// How it was obtained (`fixed`, `rigid_block`, `post_tensioned_wall`).
+    pub rule: String,
+    /// Threshold acceleration in g.
+    pub threshold_g: f64,
+}
+
+/// A spectral ordinate at a structure's period, e.g. Sa(T1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SpectralOrdinate {
+    /// Column name part (`sa_<name>_g`).
+    pub name: String,
+    /// Period (s).
+    pub period_s: f64,
+    /// Damping ratio.
+    pub damping: f64,
+}
+
+/// Parameters of the intensity-measure stage.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ImsParameters {
+    /// Uniform-duration thresholds.
+    pub t_uni: Vec<Threshold>,
+    /// Spectral ordinates at structure periods.
+    pub sa: Vec<SpectralOrdinate>,
+}
+
+/// Parameters of the spectra stage.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SpectraParameters {
+    /// Periods (s).
+    pub periods_s: Vec<f64>,
+    /// Damping ratios.
+    pub damping: Vec<f64>,
+}
+
+/// A resolved study.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Study {
+    /// Study name.
+    pub name: String,
+    /// Where it came from (file path as given, or `<built-in default>`).
+    pub origin: String,
+    /// SHA-256 of the study text.
+    pub text_sha256: String,
+    /// Record files or directories, resolved.
+    pub record_paths: Vec<PathBuf>,
+    /// The same, as written in the study (for the manifest; no absolute paths).
+    pub record_paths_as_written: Vec<String>,
+    /// Record selection.
+    pub selection: Selection,
+    /// Intensity-measure parameters.
+    pub ims: ImsParameters,
+    /// Spectra parameters.
+    pub spectra: SpectraParameters,
+}
+
+/// Uplift threshold of a rigid block: ü_g = g·tanα (thesis eq 3.1).
+pub fn rigid_block_uplift_g(alpha_deg: f64) -> f64 {
+    alpha_deg.to_radians().tan()
+}
+
+/// Uplift threshold of a post-tensioned rocking wall: ü_g = (P0/W + 1)·g·tanα / m_ratio
+/// (thesis eq 4.21, and eq 7.53 with α the slenderness of the centre of mass).
+pub fn post_tensioned_wall_uplift_g(alpha_deg: f64, p0_over_w: f64, m_ratio: f64) -> f64 {
+    (p0_over_w + 1.0) * alpha_deg.to_radians().tan() / m_ratio
+}
+
+fn valid_name(name: &str) -> bool {
+    !name.is_empty() && name.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+}
+
+impl Study {
+    /// Load and resolve a study file.
+    pub fn load(path: &Path) -> Result<Study, StudyError> {
+        let shown = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| StudyError::Io {
+            path: shown.clone(),
+            source,
+        })?;
+        let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        Study::parse(&shown, &text, &base)
+    }
+
+    /// The built-in default study.
+    pub fn builtin_default() -> Result<Study, StudyError> {
+        let base = Path::new(env!("CARGO_MANIFEST_DIR")).join("studies");
+        Study::parse("<built-in default study>", DEFAULT_STUDY_TOML, &base)
+    }
+
+    /// Parse study `text` (named `origin` in errors), resolving relative paths against `base`.
+    pub fn parse(origin: &str, text: &str, base: &Path) -> Result<Study, StudyError> {
+        let file: StudyFile = toml::from_str(text).map_err(|e| StudyError::Syntax {
+            path: origin.to_owned(),
+            message: e.to_string().trim_end().to_owned(),
+        })?;
+        let invalid = |key: &str, message: String| StudyError::Invalid {
+            path: origin.to_owned(),
+            key: key.to_owned(),
+            message,
+        };
+        if file.study.records.is_empty() {
+            return Err(invalid("study.records", "no record paths given".to_owned()));
+        }
+        let record_paths = file
+            .study
+            .records
+            .iter()
+            .map(|r| {
+                if r == "@shipped" {
+                    rockfrag_catalogue::shipped_records_dir()
+                } else {
+                    base.join(r)
+                }
+            })
+            .collect();
+
+        let spectrum = &file.ims.spectrum;
+        let periods_s = match (&spectrum.periods_s, &spectrum.log_periods) {
+            (Some(_), Some(_)) => {
+                return Err(invalid("ims.spectrum", "give either periods_s or log_periods, not both".to_owned()))
+            }
+            (Some(p), None) => p.clone(),
+            (None, Some(l)) => rockfrag_ims::log_spaced_periods(l.min_s, l.max_s, l.count)
+                .map_err(|e| invalid("ims.spectrum.log_periods", e.to_string()))?,
+            (None, None) => rockfrag_ims::log_spaced_periods(0.02, 5.0, 100)
+                .map_err(|e| invalid("ims.spectrum.log_periods", e.to_string()))?,
+        };
+        let damping = spectrum.damping.clone().unwrap_or_else(|| vec![0.05]);
+        if damping.is_empty() {
+            return Err(invalid("ims.spectrum.damping", "at least one damping ratio is needed".to_owned()));
+        }
+        for &xi in &damping {
+            rockfrag_ims::SpectrumSettings::new(periods_s.clone(), xi)
+                .map_err(|e| invalid("ims.spectrum", e.to_string()))?;
+        }
+
+        let mut names = std::collections::BTreeSet::new();
+        let mut t_uni = Vec::new();
+        for (i, t) in file.ims.t_uni.iter().enumerate() {
+            let key = format!("ims.t_uni[{i}]");
+            if !valid_name(&t.name) || !names.insert(format!("t_uni_{}", t.name)) {
+                return Err(invalid(&key, format!("name `{}` must be unique and use a-z, 0-9, _", t.name)));
+            }
+            let need = |v: Option<f64>, field: &str| -> Result<f64, StudyError> {
+                v.filter(|x| x.is_finite())
+                    .ok_or_else(|| invalid(&format!("{key}.{field}"), format!("rule `{}` needs a finite `{field}`", t.rule)))
+            };
+            let threshold_g = match t.rule.as_str() {
+                "fixed" => need(t.threshold_g, "threshold_g")?,
+                "rigid_block" => {
+                    let alpha = need(t.alpha_deg, "alpha_deg")?;
+                    if !(alpha > 0.0 && alpha < 90.0) {
+                        return Err(invalid(&format!("{key}.alpha_deg"), format!("must be in (0, 90), got {alpha}")));
+                    }
+                    rigid_block_uplift_g(alpha)
+                }
+                "post_tensioned_wall" => {
+                    let alpha = need(t.alpha_deg, "alpha_deg")?;
+                    let p0 = need(t.p0_over_w, "p0_over_w")?;
+                    let m = need(t.m_ratio, "m_ratio")?;
+                    if !(alpha > 0.0 && alpha < 90.0) || p0 < 0.0 || m <= 0.0 {
+                        return Err(invalid(&key, format!("need 0 < alpha_deg < 90, p0_over_w >= 0, m_ratio > 0; got {alpha}, {p0}, {m}")));
+                    }
+                    post_tensioned_wall_uplift_g(alpha, p0, m)
+                }
+                other => {
+                    return Err(invalid(&format!("{key}.rule"), format!("unknown rule `{other}` (fixed, rigid_block, post_tensioned_wall)")))
+                }
+            };
+            if !(threshold_g > 0.0 && threshold_g.is_finite()) {
+                return Err(invalid(&key, format!("threshold must be > 0 g, got {threshold_g}")));
+            }
+            t_uni.push(Threshold {
+                name: t.name.clone(),
+                rule: t.rule.clone(),
+                threshold_g,
+            });
+        }
+        let mut sa = Vec::new();
+        for (i, s) in file.ims.sa.iter().enumerate() {
+            let key = format!("ims.sa[{i}]");
+            if !valid_name(&s.name) || !names.insert(format!("sa_{}", s.name)) {
+                return Err(invalid(&key, format!("name `{}` must be unique and use a-z, 0-9, _", s.name)));
+            }
+            rockfrag_ims::SpectrumSettings::new(vec![s.period_s], s.damping)
+                .map_err(|e| invalid(&key, e.to_string()))?;
+            sa.push(SpectralOrdinate {
+                name: s.name.clone(),
+                period_s: s.period_s,
+                damping: s.damping,
+            });
+        }
+        Ok(Study {
+            name: file.study.name.clone(),
+            origin: origin.to_owned(),
+            text_sha256: crate::hash::sha256_hex(text.as_bytes()),
+            record_paths,
+            record_paths_as_written: file.study.records.clone(),
+            selection: file.selection,
+            ims: ImsParameters { t_uni, sa },
+            spectra: SpectraParameters { periods_s, damping },
+        })
+    }
+
+    /// An ad-hoc study over explicit files or folders (the `rockfrag ims` command): every
+    /// component, catalogued or not.
+    pub fn ad_hoc(paths: Vec<PathBuf>, ims: ImsParameters, spectra: SpectraParameters) -> Study {
+        Study {
+            name: "ad-hoc".to_owned(),
+            origin: "<command line>".to_owned(),
+            text_sha256: String::new(),
+            record_paths_as_written: paths.iter().map(|p| p.display().to_string()).collect(),
+            record_paths: paths,
+            selection: Selection {
+                thesis_set_only: false,
+                components: ComponentFilter::All,
+                rsn: Vec::new(),
+                include_uncatalogued: true,
+            },
+            ims,
+            spectra,
+        }
+    }
+
+    /// Resolved parameters as JSON (for the manifest and `status`).
+    pub fn parameters_json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "study": { "name": self.name, "records": self.record_paths_as_written },
+            "selection": self.selection,
+            "ims": self.ims,
+            "spectra": self.spectra,
+        })
+    }
+}
+
+/// g in m/s², re-exported for stage code.
+pub const G: f64 = STANDARD_GRAVITY;
