@@ -90,18 +90,23 @@ impl Catalogue {
 
     /// Parse a catalogue CSV with the columns of the shipped one (any order, extra columns ignored).
     pub fn parse(source_name: &str, text: &str) -> Result<Catalogue, CatalogueError> {
+        // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first column's name.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut lines = text.lines().enumerate();
-        let header = lines.next().map(|(_, l)| split_csv_line(l.trim_end_matches('\r'))).unwrap_or_default();
+        let header_line = lines.next().map(|(_, l)| l.trim_end_matches('\r')).unwrap_or_default();
+        let header = split_csv_line(header_line);
         let mut index = [0usize; COLUMNS.len()];
         for (slot, name) in index.iter_mut().zip(COLUMNS) {
             *slot = header.iter().position(|h| h.trim() == name).ok_or_else(|| {
                 CatalogueError::MissingColumn {
                     source_name: source_name.to_owned(),
                     column: name.to_owned(),
+                    header: header_line.to_owned(),
                 }
             })?;
         }
         let mut entries = BTreeMap::new();
+        let mut first_lines: BTreeMap<u32, usize> = BTreeMap::new();
         for (i, raw) in lines {
             let line = i + 1;
             let raw = raw.trim_end_matches('\r');
@@ -109,6 +114,20 @@ impl Catalogue {
                 continue;
             }
             let fields = split_csv_line(raw);
+            // A short row names its leftmost missing required column (not whichever is read first).
+            if let Some(k) = (0..COLUMNS.len()).filter(|&k| index[k] >= fields.len()).min_by_key(|&k| index[k]) {
+                return Err(CatalogueError::Csv {
+                    source_name: source_name.to_owned(),
+                    line,
+                    column: COLUMNS[k].to_owned(),
+                    value: String::new(),
+                    reason: format!(
+                        "missing field (the row has {} fields, the header {})",
+                        fields.len(),
+                        header.len()
+                    ),
+                });
+            }
             let get = |k: usize| -> Result<&str, CatalogueError> {
                 fields.get(index[k]).map(|s| s.trim()).ok_or_else(|| CatalogueError::Csv {
                     source_name: source_name.to_owned(),
@@ -171,13 +190,16 @@ impl Catalogue {
                 directivity_effect: flag(12)?,
                 in_thesis_set,
             };
-            if entries.insert(rsn, entry).is_some() {
+            if let Some(&first_line) = first_lines.get(&rsn) {
                 return Err(CatalogueError::DuplicateRsn {
                     source_name: source_name.to_owned(),
                     line,
+                    first_line,
                     rsn,
                 });
             }
+            first_lines.insert(rsn, line);
+            entries.insert(rsn, entry);
         }
         Ok(Catalogue { entries })
     }

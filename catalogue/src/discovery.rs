@@ -20,13 +20,28 @@ pub struct RecordFile {
     pub rsn_from_name: Option<u32>,
 }
 
+/// `name` without a trailing `.gz` in any case (`.gz`, `.GZ`, `.Gz`).
+fn without_gz(name: &str) -> &str {
+    match name.len().checked_sub(3) {
+        Some(cut) if name.is_char_boundary(cut) && name[cut..].eq_ignore_ascii_case(".gz") => &name[..cut],
+        _ => name,
+    }
+}
+
+/// Record id of a file given explicitly whose name has no PEER extension: the name without
+/// `.gz` and without its last extension, if any (`RSN615_WHITTIER.A_A-DWN180.txt` →
+/// `RSN615_WHITTIER.A_A-DWN180`).
+fn stem_of_other_file(file_name: &str) -> String {
+    let base = without_gz(file_name);
+    match base.rsplit_once('.') {
+        Some((stem, _)) if !stem.is_empty() => stem.to_owned(),
+        _ => base.to_owned(),
+    }
+}
+
 /// The quantity and record id implied by a file name, if it is a PEER record file.
 pub fn classify_file_name(file_name: &str) -> Option<(Quantity, String)> {
-    let base = file_name
-        .strip_suffix(".gz")
-        .or_else(|| file_name.strip_suffix(".GZ"))
-        .unwrap_or(file_name);
-    let (stem, ext) = base.rsplit_once('.')?;
+    let (stem, ext) = without_gz(file_name).rsplit_once('.')?;
     let quantity = match ext.to_ascii_uppercase().as_str() {
         "AT2" => Quantity::Acceleration,
         "VT2" => Quantity::Velocity,
@@ -78,10 +93,7 @@ pub fn discover(paths: &[PathBuf]) -> Result<Vec<RecordFile>, CatalogueError> {
         names.sort();
         for (path, file_name) in names {
             let classified = classify_file_name(&file_name).or_else(|| {
-                single_file.then(|| {
-                    let stem = file_name.split('.').next().unwrap_or(&file_name).to_owned();
-                    (Quantity::Acceleration, stem)
-                })
+                single_file.then(|| (Quantity::Acceleration, stem_of_other_file(&file_name)))
             });
             let Some((quantity, record_id)) = classified else {
                 continue;
@@ -94,6 +106,10 @@ pub fn discover(paths: &[PathBuf]) -> Result<Vec<RecordFile>, CatalogueError> {
                 quantity,
             };
             if let Some(previous) = found.get(&(record_id.clone(), quantity)) {
+                if previous.path == file.path {
+                    // The same file reached twice (a folder given twice): one processing.
+                    continue;
+                }
                 return Err(CatalogueError::DuplicateRecordId {
                     record_id,
                     first: previous.path.clone(),

@@ -20,25 +20,29 @@ pub enum CatalogueError {
         reason: String,
     },
     /// A catalogue CSV header lacks a required column.
-    #[error("{source_name}: line 1: missing column `{column}`")]
+    #[error("{source_name}: line 1: missing column `{column}` (header `{header}`)")]
     MissingColumn {
         /// Catalogue name or path.
         source_name: String,
         /// Column name.
         column: String,
+        /// The header line as found (line 1).
+        header: String,
     },
     /// Two rows share one RSN.
-    #[error("{source_name}: line {line}: RSN {rsn} appears twice")]
+    #[error("{source_name}: line {line}: column `rsn`: RSN {rsn} already given on line {first_line}")]
     DuplicateRsn {
         /// Catalogue name or path.
         source_name: String,
         /// 1-based line of the second row.
         line: usize,
-        /// The RSN.
+        /// 1-based line of the first row with this RSN.
+        first_line: usize,
+        /// The RSN (the offending value of column `rsn`).
         rsn: u32,
     },
-    /// A directory could not be listed.
-    #[error("{path}: cannot list directory: {source}")]
+    /// A records path could not be inspected or a directory could not be listed.
+    #[error("{path}: cannot read records path: {source}")]
     Io {
         /// Directory.
         path: PathBuf,

@@ -48,8 +48,9 @@ fn normalise(s: &str) -> String {
     s.chars().filter(|c| c.is_ascii_alphanumeric()).map(|c| c.to_ascii_uppercase()).collect()
 }
 
-/// Vertical when the header component (or, lacking it, the end of the record id) is one of the
-/// vertical codes used by PEER: `UP`, `DWN`, `DOWN`, `V`, `VER`, `VERT`, `Z`.
+/// Vertical when the header component (or, lacking it, the last `-`/`_` token of the record id)
+/// is one of the vertical codes used by PEER: `UP`, `DWN`, `DOWN`, `V`, `VER`, `VERT`, `Z`
+/// (a record id ending in `UP` or `DWN` is vertical as well).
 pub fn orientation_of(component: Option<&str>, record_id: &str) -> Orientation {
     const VERTICAL: [&str; 7] = ["UP", "DWN", "DOWN", "V", "VER", "VERT", "Z"];
     if let Some(c) = component {
@@ -58,8 +59,11 @@ pub fn orientation_of(component: Option<&str>, record_id: &str) -> Orientation {
             return if VERTICAL.contains(&c.as_str()) { Orientation::Vertical } else { Orientation::Horizontal };
         }
     }
+    // No component in the header: the last `-`/`_`-separated token of the id (`TCU076-V`,
+    // `RSN1063_NORTHR_RRS-UP`), or an id ending in `UP`/`DWN` (`A-CASUP`).
     let upper = record_id.to_ascii_uppercase();
-    if upper.ends_with("-UP") || upper.ends_with("UP") || upper.ends_with("DWN") {
+    let last_token = upper.rsplit(['-', '_']).next().unwrap_or_default();
+    if VERTICAL.contains(&last_token) || upper.ends_with("UP") || upper.ends_with("DWN") {
         Orientation::Vertical
     } else {
         Orientation::Horizontal
@@ -99,11 +103,15 @@ impl Catalogue {
         let station = normalise(station);
         let candidates: Vec<&CatalogueEntry> = self
             .entries()
-            .filter(|e| normalise(&e.station) == station && year.is_none_or(|y| y == e.year))
+            // `map_or(true, ..)` rather than `is_none_or` (Rust 1.82): the MSRV is 1.80.
+            .filter(|e| normalise(&e.station) == station && year.map_or(true, |y| y == e.year))
             .collect();
         match candidates.as_slice() {
             [one] => MatchOutcome::ByHeader(one.rsn),
-            [] => MatchOutcome::Unmatched(format!("no catalogue row for station `{station}`")),
+            [] => MatchOutcome::Unmatched(match year {
+                Some(y) => format!("no catalogue row for station `{station}` in {y}"),
+                None => format!("no catalogue row for station `{station}`"),
+            }),
             many => MatchOutcome::Unmatched(format!(
                 "station `{station}` matches {} catalogue rows (RSN {})",
                 many.len(),

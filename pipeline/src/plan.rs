@@ -51,7 +51,7 @@ pub fn plan_records(study: &Study, catalogue: &Catalogue, inputs: &[InputFile], 
     let mut input_status = Vec::with_capacity(inputs.len());
     let mut units = BTreeMap::new();
     for (i, (input, summary)) in inputs.iter().zip(summaries).enumerate() {
-        let file_key = format!("{}", input.file.file_name);
+        let file_key = input.file.file_name.clone();
         let key = RecordsStage::unit_key(input);
         let Some(summary) = summary else {
             units.insert(file_key, format!("rejected:{key}"));
@@ -187,11 +187,6 @@ pub fn stale_reasons(name: &str, new: &StageState, state: &RunState, out: &Path,
             reasons.push(format!("parameter `{k}` removed"));
         }
     }
-    for (up, key) in &new.upstream {
-        if old.upstream.get(up) != Some(key) {
-            reasons.push(format!("upstream stage `{up}` changed"));
-        }
-    }
     let added: Vec<String> = new.units.keys().filter(|k| !old.units.contains_key(*k)).cloned().collect();
     let removed: Vec<String> = old.units.keys().filter(|k| !new.units.contains_key(*k)).cloned().collect();
     let changed: Vec<String> = new
@@ -206,8 +201,15 @@ pub fn stale_reasons(name: &str, new: &StageState, state: &RunState, out: &Path,
     if !removed.is_empty() {
         reasons.push(format!("{} record(s) removed: {}", removed.len(), list(&removed)));
     }
-    if !changed.is_empty() {
+    // When the version or the parameters changed every unit key changes; listing them is noise.
+    let params_or_version_changed = !reasons.is_empty();
+    if !changed.is_empty() && !params_or_version_changed {
         reasons.push(format!("{} record(s) changed: {}", changed.len(), list(&changed)));
+    }
+    for (up, key) in &new.upstream {
+        if old.upstream.get(up) != Some(key) {
+            reasons.push(format!("upstream stage `{up}` changed"));
+        }
     }
     if reasons.is_empty() {
         reasons.push("inputs changed".to_owned());

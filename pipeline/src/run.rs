@@ -186,6 +186,8 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
         );
     }
     RecordsStage::store(&ingested, &cache)?;
+    let read_from_cache = ingested.iter().filter(|(_, r)| matches!(r, Ok((_, true)))).count();
+    let parsed = ingested.iter().filter(|(_, r)| matches!(r, Ok((_, false)))).count();
     let summaries: Vec<_> = ingested.into_iter().map(|(_, r)| r.ok().map(|(s, _)| s)).collect();
     let records = plan::plan_records(study, &catalogue, &inputs, &summaries);
     if records.selected.is_empty() {
@@ -198,11 +200,10 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
         let rows: Vec<RecordRow> = records.selected.iter().map(|s| record_row(&inputs[s.input], s, &catalogue)).collect();
         Ok(vec![records_table(&rows), rejected_table(&rejected_rows)])
     })?;
-    let parsed = summaries.iter().filter(|s| s.is_some()).count();
     stages.push(StageReport {
         name: RecordsStage::NAME,
         wrote,
-        counts: ExecutionCounts { cached: 0, computed: parsed },
+        counts: ExecutionCounts { cached: read_from_cache, computed: parsed },
     });
 
     let ims = ImsStage { params: study.ims.clone() };

@@ -35,6 +35,11 @@ pub trait Excitation {
     /// extremum per step. Used to detect uplift of a body at rest (threshold crossings of `|a_g|`)
     /// without missing short exceedances.
     fn max_scan_step(&self) -> f64;
+    /// Whether `a_g` is linear between consecutive breakpoints (so its extrema over an interval are
+    /// at the interval ends). Default `false`.
+    fn is_piecewise_linear(&self) -> bool {
+        false
+    }
 }
 
 fn pulse_period(circular_frequency: f64) -> f64 {
@@ -296,6 +301,9 @@ impl Excitation for FreeVibration {
     fn max_scan_step(&self) -> f64 {
         f64::INFINITY
     }
+    fn is_piecewise_linear(&self) -> bool {
+        true
+    }
 }
 
 /// A sampled acceleration record: `scale·accel[k]` at `t = k·dt`, linear interpolation between
@@ -407,5 +415,8 @@ impl Excitation for SampledMotion {
     }
     fn max_scan_step(&self) -> f64 {
         self.dt
+    }
+    fn is_piecewise_linear(&self) -> bool {
+        true
     }
 }

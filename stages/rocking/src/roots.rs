@@ -11,6 +11,9 @@ pub(crate) fn locate_crossing(mut g: impl FnMut(f64) -> f64, a: f64, b: f64, pre
     let (mut lo, mut hi) = (a, b);
     let mut g_lo = pre_sign * g(lo);
     let mut g_hi = pre_sign * g(hi);
+    if g_lo == 0.0 {
+        return lo;
+    }
     if g_hi == 0.0 || !(g_lo > 0.0) {
         return hi;
     }

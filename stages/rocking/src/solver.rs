@@ -23,6 +23,21 @@ pub trait HybridSystem<const N: usize> {
     fn events(&self, t: f64, y: &[f64; N], values: &mut [f64]);
     /// Which sign changes of event `index` stop the integration.
     fn event_direction(&self, index: usize) -> EventDirection;
+    /// Reference sign of event `index` at the segment start, given its value there. The default is
+    /// the sign of the value (0 = no reference yet: the event cannot trigger until the function
+    /// takes a non-zero value). A system whose segment starts exactly on a surface it is known to
+    /// leave in a given direction (e.g. `θ = 0` just after an impact) returns that direction, so
+    /// that an immediate return is still detected.
+    fn initial_event_sign(&self, index: usize, value: f64) -> f64 {
+        let _ = index;
+        if value > 0.0 {
+            1.0
+        } else if value < 0.0 {
+            -1.0
+        } else {
+            0.0
+        }
+    }
 }
 
 /// Sign change of an event function that counts as an event.

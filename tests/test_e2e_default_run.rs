@@ -1,0 +1,88 @@
+//! The README's main job: `rockfrag run` with the built-in default study on the shipped records.
+//!
+//! References: the expected record count is computed independently from
+//! `catalogue/data/shipped_records_manifest.csv` (thesis-set horizontal acceleration files);
+//! table shapes follow from the default study (100 periods × 1 damping). Exact counts, no
+//! tolerance. The no-work rerun is checked by the run's own report and unchanged file bytes.
+mod common;
+use common::*;
+use std::path::Path;
+
+fn manifest_thesis_horizontal_acceleration() -> usize {
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../catalogue/data/shipped_records_manifest.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |n: &str| header.iter().position(|h| *h == n).unwrap();
+    let (orientation, quantity, thesis) = (col("orientation"), col("quantity"), col("in_thesis_set"));
+    lines
+        .filter(|l| {
+            // quoted fields contain commas; the three columns we need are unquoted, count from the end
+            let f: Vec<&str> = l.split(',').collect();
+            let from_end = |i: usize| f[f.len() - (header.len() - i)];
+            from_end(orientation) == "H" && from_end(quantity) == "acceleration_g" && from_end(thesis) == "yes"
+        })
+        .count()
+}
+
+#[test]
+fn default_run_writes_all_tables_with_units_and_reruns_for_free() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    let o = rockfrag(&["run", "--out", out.to_str().unwrap(), "-q"]);
+    let (stdout, stderr) = text(&o);
+    assert!(o.status.success(), "run failed: {stdout}\n{stderr}");
+
+    let expected = manifest_thesis_horizontal_acceleration();
+    assert!(expected > 90, "the shipped set holds ~99 thesis horizontal components, got {expected}");
+    let records = table(&out, "records");
+    assert_eq!(records.num_rows(), expected);
+    assert!(strings(&records, "orientation").iter().all(|o| o == "H"));
+    let ims = table(&out, "intensity_measures");
+    assert_eq!(ims.num_rows(), expected);
+    assert_eq!(strings(&ims, "record_id"), strings(&records, "record_id"));
+    for c in ["pga_g", "pgv_m_s", "pgd_m", "arias_m_s", "cav_m_s", "d5_95_s", "t_uni_block_alpha10_s", "t_uni_pt_wall_alpha10_s"] {
+        let v = floats(&ims, c);
+        assert!(v.iter().all(|x| x.is_finite() && *x >= 0.0), "{c} has invalid values");
+    }
+    // the PT-wall threshold (6·tan10°/5 g = 0.212 g) is above the block's (tan10° = 0.176 g):
+    // t_uni is non-increasing in the threshold, record by record (exact)
+    let block = floats(&ims, "t_uni_block_alpha10_s");
+    let wall = floats(&ims, "t_uni_pt_wall_alpha10_s");
+    assert!(block.iter().zip(&wall).all(|(b, w)| w <= b));
+    assert_eq!(ims.column("pga_g").unwrap().unit, "g");
+    assert_eq!(ims.column("pgv_m_s").unwrap().unit, "m/s");
+    let spectra = table(&out, "spectra");
+    assert_eq!(spectra.num_rows(), expected * 100);
+    assert_eq!(spectra.column("sa_g").unwrap().unit, "g");
+    assert_eq!(table(&out, "rejected_records").num_rows(), 0);
+    for t in [&records, &ims, &spectra] {
+        for c in &t.columns {
+            assert!(!c.description.is_empty(), "{}.{} lacks a description", t.name, c.name);
+        }
+    }
+    let manifest: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("manifest.json")).unwrap()).unwrap();
+    let inputs = manifest["inputs"].as_array().unwrap();
+    assert_eq!(inputs.iter().filter(|i| i["status"] == "used").count(), expected);
+    assert!(inputs.iter().all(|i| i["sha256"].as_str().unwrap().len() == 64));
+    assert_eq!(manifest["tables"].as_array().unwrap().len(), 4);
+
+    // second run: nothing to do, nothing rewritten
+    let before = published(&out);
+    let o = rockfrag(&["run", "--out", out.to_str().unwrap(), "-q"]);
+    let (stdout, _) = text(&o);
+    assert!(o.status.success());
+    assert_eq!(stdout.matches("fresh (nothing to do)").count(), 3, "{stdout}");
+    assert_eq!(published(&out), before);
+    let o = rockfrag(&["status", "--out", out.to_str().unwrap()]);
+    let (stdout, _) = text(&o);
+    assert_eq!(stdout.matches(" fresh").count(), 3, "{stdout}");
+}
+
+#[test]
+fn catalogue_command_reports_thesis_coverage() {
+    let o = rockfrag(&["catalogue"]);
+    let (stdout, stderr) = text(&o);
+    assert!(o.status.success(), "{stderr}");
+    assert!(stdout.contains("thesis set: 101 records"), "{stdout}");
+    assert!(stdout.contains("missing (RSN):"), "{stdout}");
+}

@@ -1,0 +1,23 @@
+//! Determinism: the same study gives bit-identical Parquet and manifest whatever the thread
+//! count, and whatever the cache held. Reference: byte equality (no tolerance).
+mod common;
+use common::*;
+
+#[test]
+fn one_and_two_threads_give_identical_bytes() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dirs: Vec<_> = ["j1", "j2", "j2-again"].iter().map(|d| tmp.path().join(d)).collect();
+    for (dir, jobs) in dirs.iter().zip(["1", "2", "2"]) {
+        let o = rockfrag(&["run", "--out", dir.to_str().unwrap(), "-j", jobs, "-q"]);
+        assert!(o.status.success(), "{:?}", text(&o));
+    }
+    let reference = published(&dirs[0]);
+    assert_eq!(reference.len(), 5, "4 tables + manifest");
+    for dir in &dirs[1..] {
+        let other = published(dir);
+        for ((name, a), (other_name, b)) in reference.iter().zip(&other) {
+            assert_eq!(name, other_name);
+            assert!(a == b, "{name} differs between thread counts");
+        }
+    }
+}
