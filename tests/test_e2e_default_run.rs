@@ -64,18 +64,38 @@ fn default_run_writes_all_tables_with_units_and_reruns_for_free() {
     let inputs = manifest["inputs"].as_array().unwrap();
     assert_eq!(inputs.iter().filter(|i| i["status"] == "used").count(), expected);
     assert!(inputs.iter().all(|i| i["sha256"].as_str().unwrap().len() == 64));
-    assert_eq!(manifest["tables"].as_array().unwrap().len(), 4);
+    assert_eq!(manifest["tables"].as_array().unwrap().len(), 5);
+
+    // responses: 3 + 5 + 2 configurations per record; uplift of a rigid block from rest happens
+    // iff PGA > g·tanα (thesis eq 3.1) and of the PT wall iff PGA > (P0/W + 1)·g·tanα/m_ratio
+    // (eq 4.21) — checked against the independently computed PGA of intensity_measures (exact:
+    // the peak of a piecewise-linear record is at a sample).
+    let responses = table(&out, "responses");
+    assert_eq!(responses.num_rows(), expected * 10);
+    let pga: std::collections::HashMap<String, f64> = strings(&ims, "record_id").into_iter().zip(floats(&ims, "pga_g")).collect();
+    let uplifted = match &responses.column("uplifted").unwrap().data {
+        rockfrag_outputs::ColumnData::Bool(v) => v.clone(),
+        other => panic!("{other:?}"),
+    };
+    let (structure, record) = (strings(&responses, "structure"), strings(&responses, "record_id"));
+    let status = strings(&responses, "status");
+    let tan10 = 10f64.to_radians().tan();
+    for i in 0..responses.num_rows() {
+        let threshold = if structure[i] == "pt_wall" { 6.0 * tan10 / 5.0 } else { tan10 };
+        assert_eq!(uplifted[i], pga[&record[i]] > threshold, "{} {}", structure[i], record[i]);
+        assert!(["completed", "overturned"].contains(&status[i].as_str()), "{} {}: {}", structure[i], record[i], status[i]);
+    }
 
     // second run: nothing to do, nothing rewritten
     let before = published(&out);
     let o = rockfrag(&["run", "--out", out.to_str().unwrap(), "-q"]);
     let (stdout, _) = text(&o);
     assert!(o.status.success());
-    assert_eq!(stdout.matches("fresh (nothing to do)").count(), 3, "{stdout}");
+    assert_eq!(stdout.matches("fresh (nothing to do)").count(), 4, "{stdout}");
     assert_eq!(published(&out), before);
     let o = rockfrag(&["status", "--out", out.to_str().unwrap()]);
     let (stdout, _) = text(&o);
-    assert_eq!(stdout.matches(" fresh").count(), 3, "{stdout}");
+    assert_eq!(stdout.matches(" fresh").count(), 4, "{stdout}");
 }
 
 #[test]

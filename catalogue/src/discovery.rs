@@ -66,10 +66,11 @@ pub fn rsn_from_file_name(file_name: &str) -> Option<u32> {
 }
 
 /// List the PEER record files given: each path is a record file (any name; the quantity comes
-/// from its extension, or acceleration when it has none of `.AT2/.VT2/.DT2`) or a directory whose
-/// PEER files (by extension, not recursive) are taken. Sorted by record id then quantity. Two
-/// files with the same id and quantity (e.g. `X.AT2` and `X.AT2.gz`, or the same name in two
-/// directories) are an error: rockfrag never silently picks one processing.
+/// from its extension, or acceleration with the name minus its last extension as id when it has
+/// none of `.AT2/.VT2/.DT2`) or a directory whose PEER files (by extension, any case, optionally
+/// `.gz`; not recursive) are taken. Sorted by record id then quantity. Two files with the same id
+/// and quantity (e.g. `X.AT2` and `X.AT2.gz`, or the same name in two directories) are an error:
+/// rockfrag never silently picks one processing. The same path reached twice counts once.
 pub fn discover(paths: &[PathBuf]) -> Result<Vec<RecordFile>, CatalogueError> {
     let mut found: BTreeMap<(String, Quantity), RecordFile> = BTreeMap::new();
     for dir in paths {

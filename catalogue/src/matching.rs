@@ -50,7 +50,7 @@ fn normalise(s: &str) -> String {
 
 /// Vertical when the header component (or, lacking it, the last `-`/`_` token of the record id)
 /// is one of the vertical codes used by PEER: `UP`, `DWN`, `DOWN`, `V`, `VER`, `VERT`, `Z`
-/// (a record id ending in `UP` or `DWN` is vertical as well).
+/// (a record id ending in `UP`, `DWN` or a digit followed by `V` is vertical as well).
 pub fn orientation_of(component: Option<&str>, record_id: &str) -> Orientation {
     const VERTICAL: [&str; 7] = ["UP", "DWN", "DOWN", "V", "VER", "VERT", "Z"];
     if let Some(c) = component {
@@ -60,10 +60,16 @@ pub fn orientation_of(component: Option<&str>, record_id: &str) -> Orientation {
         }
     }
     // No component in the header: the last `-`/`_`-separated token of the id (`TCU076-V`,
-    // `RSN1063_NORTHR_RRS-UP`), or an id ending in `UP`/`DWN` (`A-CASUP`).
+    // `RSN1063_NORTHR_RRS-UP`), an id ending in `UP`/`DWN` (`A-CASUP`), or a station code
+    // ending in digits followed by `V` (NGA-West2 Chi-Chi aftershocks: `CHY024V` beside
+    // `CHY024N`/`CHY024E`).
     let upper = record_id.to_ascii_uppercase();
     let last_token = upper.rsplit(['-', '_']).next().unwrap_or_default();
-    if VERTICAL.contains(&last_token) || upper.ends_with("UP") || upper.ends_with("DWN") {
+    let digit_then_v = upper
+        .strip_suffix('V')
+        .and_then(|rest| rest.chars().next_back())
+        .is_some_and(|c| c.is_ascii_digit());
+    if VERTICAL.contains(&last_token) || upper.ends_with("UP") || upper.ends_with("DWN") || digit_then_v {
         Orientation::Vertical
     } else {
         Orientation::Horizontal
@@ -103,8 +109,7 @@ impl Catalogue {
         let station = normalise(station);
         let candidates: Vec<&CatalogueEntry> = self
             .entries()
-            // `map_or(true, ..)` rather than `is_none_or` (Rust 1.82): the MSRV is 1.80.
-            .filter(|e| normalise(&e.station) == station && year.map_or(true, |y| y == e.year))
+            .filter(|e| normalise(&e.station) == station && year.is_none_or(|y| y == e.year))
             .collect();
         match candidates.as_slice() {
             [one] => MatchOutcome::ByHeader(one.rsn),

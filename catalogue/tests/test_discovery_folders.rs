@@ -105,7 +105,7 @@ fn a_single_file_path_works() {
     assert_eq!(found[0].path, file);
 
     let other = touch(dir.path(), "RSN615_WHITTIER.A_A-DWN180.txt");
-    let found = discover(&[other.clone()]).unwrap();
+    let found = discover(std::slice::from_ref(&other)).unwrap();
     assert_eq!((found[0].record_id.as_str(), found[0].quantity), ("RSN615_WHITTIER.A_A-DWN180", Quantity::Acceleration));
     let bare = touch(dir.path(), "record");
     assert_eq!(discover(&[bare]).unwrap()[0].record_id, "record");
@@ -116,7 +116,7 @@ fn a_missing_path_is_an_io_error_naming_it() {
     // Tolerance: exact. Reference: a path that does not exist in the temporary directory.
     let dir = tempfile::tempdir().unwrap();
     let missing = dir.path().join("no_such_download");
-    let err = discover(&[missing.clone()]).unwrap_err();
+    let err = discover(std::slice::from_ref(&missing)).unwrap_err();
     let msg = err.to_string();
     match err {
         CatalogueError::Io { path, source } => {

@@ -31,16 +31,31 @@ fn manifest_orientation(row: &BTreeMap<String, String>) -> Orientation {
     }
 }
 
-struct Shipped {
-    manifest: BTreeMap<String, BTreeMap<String, String>>, // by record id
-    found: Vec<(String, MatchOutcome, Orientation, Option<String>, bool)>, // id, match, orientation, component, is acceleration
+/// One shipped file as the crate sees it.
+struct Found {
+    /// File name without `.gz` (the manifest's `file`).
+    file: String,
+    record_id: String,
+    outcome: MatchOutcome,
+    orientation: Orientation,
+    component: Option<String>,
+    is_acceleration: bool,
 }
 
-fn shipped() -> Shipped {
-    let manifest: BTreeMap<String, BTreeMap<String, String>> = common::read_csv("shipped_records_manifest.csv")
-        .into_iter()
-        .map(|r| (r["file"].rsplit_once('.').unwrap().0.to_owned(), r))
-        .collect();
+struct Shipped {
+    manifest: BTreeMap<String, BTreeMap<String, String>>, // by `file`
+    found: Vec<Found>,
+}
+
+/// The shipped files, read once per test binary (reading all 260 takes about a second).
+fn shipped() -> &'static Shipped {
+    static SHIPPED: std::sync::OnceLock<Shipped> = std::sync::OnceLock::new();
+    SHIPPED.get_or_init(read_shipped)
+}
+
+fn read_shipped() -> Shipped {
+    let manifest: BTreeMap<String, BTreeMap<String, String>> =
+        common::read_csv("shipped_records_manifest.csv").into_iter().map(|r| (r["file"].clone(), r)).collect();
     let catalogue = Catalogue::shipped().unwrap();
     let files = discover(&[shipped_records_dir()]).unwrap();
     let found = files
@@ -49,8 +64,14 @@ fn shipped() -> Shipped {
             let record = rockfrag_records::read_file(&f.path).unwrap();
             let outcome = catalogue.match_record(f.rsn_from_name, Some(&record.header));
             let orientation = orientation_of(record.header.component.as_deref(), &f.record_id);
-            let is_acc = f.quantity == rockfrag_records::Quantity::Acceleration;
-            (f.record_id.clone(), outcome, orientation, record.header.component.clone(), is_acc)
+            Found {
+                file: f.file_name.trim_end_matches(".gz").to_owned(),
+                record_id: f.record_id.clone(),
+                outcome,
+                orientation,
+                component: record.header.component.clone(),
+                is_acceleration: f.quantity == rockfrag_records::Quantity::Acceleration,
+            }
         })
         .collect();
     Shipped { manifest, found }
@@ -65,11 +86,11 @@ fn shipped_files_match_their_manifest_rsn_and_orientation() {
     assert_eq!(s.found.len(), 260);
     let mut by_header = BTreeSet::new();
     let mut accelerations = 0;
-    for (id, outcome, orientation, component, is_acc) in &s.found {
-        let row = s.manifest.get(id).unwrap_or_else(|| panic!("{id} is not in the manifest"));
+    for Found { file, record_id: id, outcome, orientation, component, is_acceleration } in &s.found {
+        let row = s.manifest.get(file).unwrap_or_else(|| panic!("{file} is not in the manifest"));
         let expected: u32 = row["rsn"].parse().unwrap();
         assert_eq!(outcome.rsn(), Some(expected), "{id}: {outcome:?}");
-        if *is_acc {
+        if *is_acceleration {
             accelerations += 1;
             assert_eq!(row["quantity"], "acceleration_g", "{id}");
             match outcome {
@@ -85,7 +106,7 @@ fn shipped_files_match_their_manifest_rsn_and_orientation() {
     assert_eq!(accelerations, 254);
     assert_eq!(by_header, OLD_DIALECT.iter().map(|s| s.to_string()).collect::<BTreeSet<_>>());
     for (file, _) in MANIFEST_ORIENTATION_ERRATA {
-        let row = &s.manifest[file.trim_end_matches(".AT2")];
+        let row = &s.manifest[file];
         assert_eq!(row["orientation"], "V", "erratum no longer needed for {file}");
         assert!(row["component_azimuth_deg"].parse::<f64>().is_ok(), "{file}: a horizontal azimuth");
     }
@@ -97,11 +118,15 @@ fn old_dialect_files_match_by_header() {
     // TCU096 1525, WGK 1595 (Chi-Chi 1999; the header gives `CHI-CHI 09/20/99, <station>, N (CWB)`).
     let s = shipped();
     for id in OLD_DIALECT {
-        let (_, outcome, orientation, _, _) = s.found.iter().find(|f| f.0 == id).unwrap();
-        let rsn: u32 = s.manifest[id]["rsn"].parse().unwrap();
-        assert_eq!(*outcome, MatchOutcome::ByHeader(rsn), "{id}");
-        assert_eq!(*orientation, Orientation::Horizontal, "{id}");
+        let f = s.found.iter().find(|f| f.record_id == id).unwrap();
+        let row = &s.manifest[&format!("{id}.AT2")];
+        let rsn: u32 = row["rsn"].parse().unwrap();
+        assert_eq!(f.outcome, MatchOutcome::ByHeader(rsn), "{id}");
+        assert_eq!(f.orientation, Orientation::Horizontal, "{id}");
+        assert_eq!(f.orientation, manifest_orientation(row), "{id}");
     }
+    let rsns: Vec<u32> = OLD_DIALECT.iter().map(|id| s.found.iter().find(|f| f.record_id == *id).unwrap().outcome.rsn().unwrap()).collect();
+    assert_eq!(rsns, [1402, 1470, 1523, 1525, 1595]);
 }
 
 #[test]
@@ -109,9 +134,10 @@ fn orientation_from_the_record_id_alone_agrees_too() {
     // Tolerance: exact. Reference: manifest orientation (with errata). This is the fallback used
     // when a header has no component, e.g. `TCU076-V`, `RSN1063_NORTHR_RRS-UP`.
     let s = shipped();
-    for (id, _, _, _, _) in &s.found {
-        assert_eq!(orientation_of(None, id), manifest_orientation(&s.manifest[id]), "{id}");
-        assert_eq!(orientation_of(Some("  "), id), manifest_orientation(&s.manifest[id]), "{id}");
+    for f in &s.found {
+        let expected = manifest_orientation(&s.manifest[&f.file]);
+        assert_eq!(orientation_of(None, &f.record_id), expected, "{}", f.record_id);
+        assert_eq!(orientation_of(Some("  "), &f.record_id), expected, "{}", f.record_id);
     }
     assert_eq!(orientation_of(Some("HNZ"), "x"), Orientation::Horizontal); // component decides
     assert_eq!(orientation_of(Some("Vert."), "x"), Orientation::Vertical);
@@ -144,12 +170,12 @@ fn coverage_of_the_shipped_set_agrees_with_the_manifest() {
     let found: Vec<FoundRecord> = s
         .found
         .iter()
-        .filter(|f| f.4)
-        .map(|(id, outcome, orientation, _, _)| FoundRecord {
-            record_id: id.clone(),
-            rsn: outcome.rsn(),
+        .filter(|f| f.is_acceleration)
+        .map(|f| FoundRecord {
+            record_id: f.record_id.clone(),
+            rsn: f.outcome.rsn(),
             unmatched_reason: None,
-            orientation: *orientation,
+            orientation: f.orientation,
         })
         .collect();
     let coverage = Catalogue::shipped().unwrap().coverage(&found);

@@ -61,4 +61,12 @@ pub enum OutputError {
         /// Underlying error.
         source: serde_json::Error,
     },
+    /// A plot's data are inconsistent (ragged `z`, non-increasing axis, non-finite level, ...).
+    #[error("plot `{plot}`: {reason}")]
+    InvalidPlot {
+        /// Plot title.
+        plot: String,
+        /// What is wrong.
+        reason: String,
+    },
 }

@@ -32,9 +32,13 @@ mod manifest;
 mod parquet_io;
 mod table;
 pub mod tables;
+pub mod plots;
 
 pub use atomic::{write_atomic, write_atomic_with};
 pub use error::OutputError;
 pub use manifest::{InputEntry, RunManifest, StageEntry, TableEntry};
 pub use parquet_io::{read_table, table_to_parquet_bytes, write_table, CREATED_BY};
+/// Standard gravity g = 9.80665 m/s² (the same constant as `rockfrag-records`).
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+
 pub use table::{Column, ColumnData, Table, DESCRIPTION_KEY, UNIT_KEY};

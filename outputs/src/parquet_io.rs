@@ -6,17 +6,23 @@ use crate::{write_atomic_with, OutputError, Table};
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use parquet::arrow::ArrowWriter;
 use parquet::basic::Compression;
+use parquet::file::metadata::KeyValue;
 use parquet::file::properties::WriterProperties;
 use std::path::Path;
 
 /// Writer identity stored in every file; fixed so that output bytes depend only on the data.
 pub const CREATED_BY: &str = concat!("rockfrag-outputs ", env!("CARGO_PKG_VERSION"));
 
-fn writer_properties() -> WriterProperties {
+/// Schema-metadata key holding the table name (also a plain Parquet key-value entry, so readers
+/// that ignore the embedded Arrow schema — DuckDB, `parquet-tools` — see it too).
+pub(crate) const TABLE_NAME_KEY: &str = "rockfrag.table";
+
+fn writer_properties(table_name: &str) -> WriterProperties {
     WriterProperties::builder()
         .set_compression(Compression::SNAPPY)
         .set_created_by(CREATED_BY.to_owned())
         .set_max_row_group_row_count(Some(1 << 22))
+        .set_key_value_metadata(Some(vec![KeyValue::new(TABLE_NAME_KEY.to_owned(), table_name.to_owned())]))
         .build()
 }
 
@@ -28,7 +34,7 @@ pub fn table_to_parquet_bytes(table: &Table, path: &Path) -> Result<Vec<u8>, Out
         source,
     };
     let mut buffer = Vec::new();
-    let mut writer = ArrowWriter::try_new(&mut buffer, batch.schema(), Some(writer_properties()))
+    let mut writer = ArrowWriter::try_new(&mut buffer, batch.schema(), Some(writer_properties(&table.name)))
         .map_err(parquet)?;
     writer.write(&batch).map_err(parquet)?;
     writer.close().map_err(parquet)?;
@@ -71,7 +77,7 @@ pub fn read_table(path: &Path) -> Result<Table, OutputError> {
     }
     let name = schema
         .metadata()
-        .get("rockfrag.table")
+        .get(TABLE_NAME_KEY)
         .cloned()
         .or_else(|| path.file_stem().map(|s| s.to_string_lossy().into_owned()))
         .unwrap_or_default();

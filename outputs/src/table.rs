@@ -6,7 +6,8 @@
 //! the Arrow schema).
 use crate::OutputError;
 use arrow_array::{
-    Array, ArrayRef, BooleanArray, Float64Array, Int64Array, RecordBatch, StringArray, UInt64Array,
+    Array, ArrayRef, BooleanArray, Float64Array, Int64Array, RecordBatch, RecordBatchOptions, StringArray,
+    UInt64Array,
 };
 use arrow_schema::{DataType, Field, Schema};
 use std::collections::HashMap;
@@ -160,7 +161,7 @@ impl Table {
             .collect();
         Schema::new_with_metadata(
             fields,
-            HashMap::from([("rockfrag.table".to_owned(), self.name.clone())]),
+            HashMap::from([(crate::parquet_io::TABLE_NAME_KEY.to_owned(), self.name.clone())]),
         )
     }
 
@@ -178,7 +179,9 @@ impl Table {
             }
         }
         let arrays: Vec<ArrayRef> = self.columns.iter().map(|c| c.data.to_array()).collect();
-        RecordBatch::try_new(Arc::new(self.schema()), arrays).map_err(|source| {
+        // The explicit row count lets a table without columns convert too.
+        let options = RecordBatchOptions::new().with_row_count(Some(rows));
+        RecordBatch::try_new_with_options(Arc::new(self.schema()), arrays, &options).map_err(|source| {
             OutputError::Arrow {
                 table: self.name.clone(),
                 source,

@@ -5,12 +5,15 @@
 //! non-empty unit.
 //!
 //! Tolerance: none — exact string comparison. Reference values: the builders of
-//! `rockfrag_outputs::tables` (one threshold and one period column) and the README's markdown
+//! `rockfrag_outputs::tables` (one threshold and one period column; `responses` and `history`
+//! built empty, as their schema does not depend on the rows) and the README's markdown
 //! tables (`| column | type | unit | description |`, `—` for an empty unit).
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
-use rockfrag_outputs::tables::intensity_measures::{intensity_measures_table, ImRow, PeriodColumn, ThresholdColumn};
+use rockfrag_outputs::tables::intensity_measures::{intensity_measures_table, ImRow, ImValues, PeriodColumn, ThresholdColumn};
 use rockfrag_outputs::tables::records::{records_table, CatalogueFields, RecordRow};
+use rockfrag_outputs::tables::history::{history_table, HistoryColumns};
 use rockfrag_outputs::tables::rejected::{rejected_table, RejectedRow};
+use rockfrag_outputs::tables::responses::responses_table;
 use rockfrag_outputs::tables::spectra::{spectra_table, SpectrumRow};
 use rockfrag_outputs::{write_table, ColumnData, InputEntry, RunManifest, StageEntry, Table, TableEntry, DESCRIPTION_KEY, UNIT_KEY};
 use std::collections::{BTreeMap, BTreeSet};
@@ -108,14 +111,16 @@ fn tables() -> Vec<Table> {
     };
     let im = ImRow {
         record_id: "RSN1063_NORTHR_RRS228".into(),
-        pga_g: 0.87,
-        pgv_m_s: 1.48,
-        pgd_m: 0.42,
-        arias_m_s: 7.5,
-        cav_m_s: 17.8,
-        d5_95_s: 6.0,
-        t_uni_s: vec![2.9],
-        sa_g: vec![1.8],
+        values: ImValues {
+            pga_g: 0.87,
+            pgv_m_s: 1.48,
+            pgd_m: 0.42,
+            arias_m_s: 7.5,
+            cav_m_s: 17.8,
+            d5_95_s: 6.0,
+            t_uni_s: vec![2.9],
+            sa_g: vec![1.8],
+        },
     };
     let spectrum = SpectrumRow { record_id: "X".into(), damping: 0.05, period_s: 1.0, sa_g: 1.8, sd_m: 0.45, psv_m_s: 2.8 };
     vec![
@@ -127,6 +132,9 @@ fn tables() -> Vec<Table> {
         ),
         spectra_table(&[spectrum]),
         rejected_table(&[RejectedRow { file: "bad.AT2".into(), line: Some(4), reason: "bad DT".into() }]),
+        // built empty: the schema does not depend on the rows
+        responses_table(&[]),
+        history_table(&HistoryColumns::default()),
     ]
 }
 
@@ -136,7 +144,7 @@ fn every_table_column_type_and_unit_is_documented() {
     let readme = readme();
     let built = tables();
     let names: Vec<&str> = built.iter().map(|t| t.name.as_str()).collect();
-    assert_eq!(names, ["records", "intensity_measures", "spectra", "rejected_records"]);
+    assert_eq!(names, ["records", "intensity_measures", "spectra", "rejected_records", "responses", "history"]);
     for table in &built {
         let file = format!("{}.parquet", table.name);
         let docs = documented(&readme, &file);
@@ -229,4 +237,26 @@ fn every_manifest_field_is_documented() {
     }
     let stale: Vec<_> = docs.keys().filter(|k| !fields.contains_key(*k)).collect();
     assert!(stale.is_empty(), "manifest: documented but not serialized: {stale:?}");
+}
+
+#[test]
+fn every_table_defined_in_the_crate_has_a_readme_section() {
+    // Tolerance: exact. Reference: every `Table::new("<name>")` in outputs/src/tables/*.rs (so a
+    // table added later cannot stay undocumented) against the README's `` ## `<name>.parquet` ``
+    // headings. Column-level checks for new tables belong in the test above.
+    let readme = readme();
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/src/tables");
+    let mut names = BTreeSet::new();
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let source = std::fs::read_to_string(entry.unwrap().path()).unwrap();
+        for piece in source.split("Table::new(\"").skip(1) {
+            names.insert(piece.split('"').next().unwrap().to_owned());
+        }
+    }
+    for known in ["records", "intensity_measures", "spectra", "rejected_records"] {
+        assert!(names.contains(known), "Table::new(\"{known}\") not found in src/tables");
+    }
+    let undocumented: Vec<_> =
+        names.iter().filter(|n| !readme.lines().any(|l| l.trim() == format!("## `{n}.parquet`"))).collect();
+    assert!(undocumented.is_empty(), "tables without a section in outputs/README.md: {undocumented:?}");
 }

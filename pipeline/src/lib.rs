@@ -39,6 +39,8 @@ pub mod plan;
 pub mod progress;
 pub mod run;
 pub mod stages;
+pub mod simulate;
 pub mod state;
 pub mod status;
+pub mod structures;
 pub mod study;

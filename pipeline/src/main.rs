@@ -72,6 +72,17 @@ enum Command {
         #[arg(long)]
         records: Option<PathBuf>,
     },
+    /// Simulate one analytical case (model + excitation) from a TOML case file.
+    Simulate {
+        /// Case file (TOML); examples in pipeline/cases/.
+        case: PathBuf,
+        /// Write the result JSON here (default: stdout).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Write the response history as Parquet here.
+        #[arg(long)]
+        history: Option<PathBuf>,
+    },
     /// Measure the speed targets on the shipped records.
     Bench {
         /// Repeats per benchmark.
@@ -181,6 +192,19 @@ fn real_main(cli: Cli) -> anyhow::Result<()> {
             }
             println!("{}: {} acceleration record files", dir.display(), found.len());
             print!("{}", catalogue.coverage(&found));
+        }
+        Command::Simulate { case, out, history } => {
+            let loaded = rockfrag::simulate::Case::load(&case)?;
+            let (result, hist) = loaded.run(history.is_some());
+            let mut json = serde_json::to_string_pretty(&result)?;
+            json.push('\n');
+            if let (Some(path), Some(h)) = (&history, &hist) {
+                rockfrag_outputs::write_table(&rockfrag_outputs::tables::history::history_table(h), path)?;
+            }
+            match out {
+                Some(path) => rockfrag_outputs::write_atomic(&path, json.as_bytes())?,
+                None => print!("{json}"),
+            }
         }
         Command::Bench { repeats } => {
             println!("rockfrag bench on {} thread(s)", rayon::current_num_threads());

@@ -148,6 +148,15 @@ pub fn outputs_intact(out: &Path, outputs: &BTreeMap<String, OutputState>) -> Re
     Ok(())
 }
 
+fn shorten(v: &serde_json::Value) -> String {
+    const MAX: usize = 160;
+    let text = v.to_string();
+    match text.char_indices().nth(MAX) {
+        Some((cut, _)) => format!("{}…", &text[..cut]),
+        None => text,
+    }
+}
+
 fn list(items: &[String]) -> String {
     const SHOWN: usize = 5;
     let mut s = items.iter().take(SHOWN).cloned().collect::<Vec<_>>().join(", ");
@@ -179,8 +188,8 @@ pub fn stale_reasons(name: &str, new: &StageState, state: &RunState, out: &Path,
         for (k, v) in n {
             match o.get(k) {
                 Some(ov) if ov == v => {}
-                Some(ov) => reasons.push(format!("parameter `{k}` changed: {ov} -> {v}")),
-                None => reasons.push(format!("parameter `{k}` added: {v}")),
+                Some(ov) => reasons.push(format!("parameter `{k}` changed: {} -> {}", shorten(ov), shorten(v))),
+                None => reasons.push(format!("parameter `{k}` added: {}", shorten(v))),
             }
         }
         for k in o.keys().filter(|k| !n.contains_key(*k)) {
@@ -215,4 +224,33 @@ pub fn stale_reasons(name: &str, new: &StageState, state: &RunState, out: &Path,
         reasons.push("inputs changed".to_owned());
     }
     reasons
+}
+
+/// Plan the responses stage: one per-record stage per structure, combined into one stage state
+/// (units keyed `structure/record_id`).
+pub fn plan_responses(stages: &[crate::stages::ResponsesStage], records: &RecordsPlan) -> StageState {
+    use crate::stages::ResponsesStage;
+    let mut units = BTreeMap::new();
+    let mut params = Vec::new();
+    for stage in stages {
+        let (keys, _) = plan_per_record(stage, records);
+        for (s, k) in records.selected.iter().zip(keys) {
+            units.insert(format!("{}/{}", stage.structure.name, s.record_id), k);
+        }
+        params.push(stage.params());
+    }
+    let params = serde_json::Value::Object(
+        stages.iter().zip(params).map(|(s, p)| (s.structure.name.clone(), p)).collect(),
+    );
+    let mut upstream_keys = vec![records.state.key.as_str()];
+    upstream_keys.extend(units.values().map(String::as_str));
+    let key = stage_key(ResponsesStage::NAME, ResponsesStage::VERSION, &params, &upstream_keys);
+    StageState {
+        version: ResponsesStage::VERSION,
+        key,
+        params,
+        upstream: BTreeMap::from([(RecordsStage::NAME.to_owned(), records.state.key.clone())]),
+        units,
+        outputs: BTreeMap::new(),
+    }
 }

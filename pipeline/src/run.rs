@@ -3,7 +3,8 @@ use crate::cache::Cache;
 use crate::inputs::{load_inputs, InputFile};
 use crate::plan::{self, RecordsPlan, SelectedRecord};
 use crate::progress::Progress;
-use crate::stages::{execute, ExecutionCounts, ImsStage, PerRecordStage, RecordsStage, SpectraStage, Unit, GRAPH};
+use crate::stages::{execute, ExecutionCounts, ImsStage, PerRecordStage, RecordsStage, ResponsesStage, SpectraStage, Unit, GRAPH};
+use rockfrag_outputs::tables::responses::{responses_table, ResponseRow};
 use crate::state::{OutputState, RunState, StageState};
 use crate::study::Study;
 use anyhow::{bail, Context};
@@ -223,17 +224,7 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
         let rows: Vec<ImRow> = selected
             .iter()
             .zip(values)
-            .map(|(s, v)| ImRow {
-                record_id: s.record_id.clone(),
-                pga_g: v.pga_g,
-                pgv_m_s: v.pgv_m_s,
-                pgd_m: v.pgd_m,
-                arias_m_s: v.arias_m_s,
-                cav_m_s: v.cav_m_s,
-                d5_95_s: v.d5_95_s,
-                t_uni_s: v.t_uni_s,
-                sa_g: v.sa_g,
-            })
+            .map(|(s, values)| ImRow { record_id: s.record_id.clone(), values })
             .collect();
         vec![intensity_measures_table(&rows, &thresholds, &periods)]
     })?);
@@ -256,6 +247,10 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
         vec![spectra_table(&rows)]
     })?);
 
+    if !study.structures.is_empty() {
+        stages.push(run_responses(study, &inputs, &records, out, &cache, &options.progress, &mut run_state)?);
+    }
+
     write_manifest(study, out, &inputs, &records, &run_state)?;
     Ok(RunReport {
         inputs: inputs.len(),
@@ -263,6 +258,42 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
         rejected,
         stages,
     })
+}
+
+/// The responses stage: one cached per-record stage per structure, one table.
+fn run_responses(
+    study: &Study,
+    inputs: &[InputFile],
+    records: &RecordsPlan,
+    out: &Path,
+    cache: &Cache,
+    progress: &Progress,
+    run_state: &mut RunState,
+) -> anyhow::Result<StageReport> {
+    let stages: Vec<ResponsesStage> = study.structures.iter().map(|s| ResponsesStage { structure: s.clone() }).collect();
+    let state = plan::plan_responses(&stages, records);
+    let mut counts = ExecutionCounts::default();
+    let wrote = write_stage(out, run_state, ResponsesStage::NAME, state, || {
+        let units: Vec<Unit<'_>> = records
+            .selected
+            .iter()
+            .map(|s| Unit { record_id: &s.record_id, upstream_key: &s.unit_key, input: &inputs[s.input] })
+            .collect();
+        let mut rows: Vec<ResponseRow> = Vec::new();
+        for stage in &stages {
+            let (values, c) = execute(stage, &units, cache, progress)?;
+            counts.cached += c.cached;
+            counts.computed += c.computed;
+            for (s, (_, runs)) in records.selected.iter().zip(values) {
+                rows.extend(runs.into_iter().map(|mut r| {
+                    r.record_id = s.record_id.clone();
+                    r
+                }));
+            }
+        }
+        Ok(vec![responses_table(&rows)])
+    })?;
+    Ok(StageReport { name: ResponsesStage::NAME, wrote, counts })
 }
 
 fn write_manifest(study: &Study, out: &Path, inputs: &[InputFile], records: &RecordsPlan, run_state: &RunState) -> anyhow::Result<()> {
@@ -287,6 +318,7 @@ fn write_manifest(study: &Study, out: &Path, inputs: &[InputFile], records: &Rec
             ("rockfrag-records".to_owned(), env!("CARGO_PKG_VERSION").to_owned()),
             ("rockfrag-ims".to_owned(), env!("CARGO_PKG_VERSION").to_owned()),
             ("rockfrag-outputs".to_owned(), env!("CARGO_PKG_VERSION").to_owned()),
+            ("rockfrag-rocking".to_owned(), env!("CARGO_PKG_VERSION").to_owned()),
             ("parquet-created-by".to_owned(), rockfrag_outputs::CREATED_BY.to_owned()),
         ]),
         stages: stage_entries,

@@ -2,7 +2,7 @@
 use crate::cache::Cache;
 use crate::inputs::load_inputs;
 use crate::plan;
-use crate::stages::{ImsStage, PerRecordStage, RecordSummary, RecordsStage, SpectraStage, GRAPH};
+use crate::stages::{ImsStage, PerRecordStage, RecordSummary, RecordsStage, ResponsesStage, SpectraStage, GRAPH};
 use crate::state::RunState;
 use crate::study::Study;
 use rockfrag_catalogue::Catalogue;
@@ -54,7 +54,7 @@ pub fn status(study: &Study, out: &Path) -> anyhow::Result<Vec<StageStatus>> {
             reasons: vec![format!("{} input file(s) new, changed or never read: {shown}", unread.len())],
         };
         let mut all = vec![first];
-        for node in GRAPH.iter().skip(1) {
+        for node in GRAPH.iter().skip(1).filter(|n| n.name != ResponsesStage::NAME || !study.structures.is_empty()) {
             all.push(StageStatus { name: node.name, reasons: vec!["upstream stage `records` is stale".to_owned()] });
         }
         return Ok(all);
@@ -71,5 +71,13 @@ pub fn status(study: &Study, out: &Path) -> anyhow::Result<Vec<StageStatus>> {
         name: SpectraStage::NAME,
         reasons: plan::stale_reasons(SpectraStage::NAME, &spectra, &state, out, &outputs_of(SpectraStage::NAME)),
     });
+    if !study.structures.is_empty() {
+        let stages: Vec<ResponsesStage> = study.structures.iter().map(|s| ResponsesStage { structure: s.clone() }).collect();
+        let responses = plan::plan_responses(&stages, &records);
+        all.push(StageStatus {
+            name: ResponsesStage::NAME,
+            reasons: plan::stale_reasons(ResponsesStage::NAME, &responses, &state, out, &outputs_of(ResponsesStage::NAME)),
+        });
+    }
     Ok(all)
 }

@@ -52,6 +52,20 @@ struct StudyFile {
     selection: Selection,
     #[serde(default)]
     ims: ImsSection,
+    #[serde(default)]
+    structures: Vec<StructureEntry>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StructureEntry {
+    name: String,
+    model: crate::structures::ModelSpec,
+    #[serde(default)]
+    configurations: Vec<crate::stages::Configuration>,
+    #[serde(default)]
+    scale_factors: Vec<f64>,
+    rtol: Option<f64>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -171,6 +185,8 @@ pub struct Study {
     pub ims: ImsParameters,
     /// Spectra parameters.
     pub spectra: SpectraParameters,
+    /// Analytical structures of the responses stage (empty: no responses stage).
+    pub structures: Vec<crate::stages::Structure>,
 }
 
 /// Uplift threshold of a rigid block: ü_g = g·tanα (thesis eq 3.1).
@@ -309,6 +325,45 @@ impl Study {
                 damping: s.damping,
             });
         }
+        let mut structures = Vec::new();
+        let mut structure_names = std::collections::BTreeSet::new();
+        for (i, entry) in file.structures.iter().enumerate() {
+            let key = format!("structures[{i}]");
+            if !valid_name(&entry.name) || !structure_names.insert(entry.name.clone()) {
+                return Err(invalid(&key, format!("name `{}` must be unique and use a-z, 0-9, _", entry.name)));
+            }
+            let configurations = if entry.configurations.is_empty() {
+                vec![crate::stages::Configuration { name: "bare".to_owned(), inerter: "none".to_owned(), sigma: 0.0 }]
+            } else {
+                entry.configurations.clone()
+            };
+            let mut config_names = std::collections::BTreeSet::new();
+            for (j, c) in configurations.iter().enumerate() {
+                if !valid_name(&c.name) || !config_names.insert(c.name.clone()) {
+                    return Err(invalid(&format!("{key}.configurations[{j}]"), format!("name `{}` must be unique and use a-z, 0-9, _", c.name)));
+                }
+                entry
+                    .model
+                    .with_inerter(&c.inerter, c.sigma)
+                    .to_model()
+                    .map_err(|e| invalid(&format!("{key}.configurations[{j}] (`{}`)", c.name), e))?;
+            }
+            let scale_factors = if entry.scale_factors.is_empty() { vec![1.0] } else { entry.scale_factors.clone() };
+            if let Some(bad) = scale_factors.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
+                return Err(invalid(&format!("{key}.scale_factors"), format!("must be finite and > 0, got {bad}")));
+            }
+            let rtol = entry.rtol.unwrap_or(1e-9);
+            if !(rtol.is_finite() && (1e-14..1e-2).contains(&rtol)) {
+                return Err(invalid(&format!("{key}.rtol"), format!("must be in [1e-14, 1e-2), got {rtol}")));
+            }
+            structures.push(crate::stages::Structure {
+                name: entry.name.clone(),
+                model: entry.model.clone(),
+                configurations,
+                scale_factors,
+                rtol,
+            });
+        }
         Ok(Study {
             name: file.study.name.clone(),
             origin: origin.to_owned(),
@@ -318,6 +373,7 @@ impl Study {
             selection: file.selection,
             ims: ImsParameters { t_uni, sa },
             spectra: SpectraParameters { periods_s, damping },
+            structures,
         })
     }
 
@@ -338,6 +394,7 @@ impl Study {
             },
             ims,
             spectra,
+            structures: Vec::new(),
         }
     }
 
@@ -348,6 +405,7 @@ impl Study {
             "selection": self.selection,
             "ims": self.ims,
             "spectra": self.spectra,
+            "structures": self.structures,
         })
     }
 }

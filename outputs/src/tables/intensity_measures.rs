@@ -21,11 +21,9 @@ pub struct PeriodColumn {
     pub damping: f64,
 }
 
-/// Intensity measures of one record component.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ImRow {
-    /// Record id (see `records`).
-    pub record_id: String,
+/// Intensity measures of one record component, in table units (also what the pipeline caches).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ImValues {
     /// Peak ground acceleration (g).
     pub pga_g: f64,
     /// Peak ground velocity (m/s).
@@ -44,13 +42,22 @@ pub struct ImRow {
     pub sa_g: Vec<f64>,
 }
 
+/// One row: a record id and its intensity measures.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImRow {
+    /// Record id (see `records`).
+    pub record_id: String,
+    /// The measures.
+    pub values: ImValues,
+}
+
 /// Build the `intensity_measures` table.
 pub fn intensity_measures_table(
     rows: &[ImRow],
     thresholds: &[ThresholdColumn],
     periods: &[PeriodColumn],
 ) -> Table {
-    let f = |g: &dyn Fn(&ImRow) -> f64| D::F64(rows.iter().map(g).collect());
+    let f = |g: &dyn Fn(&ImValues) -> f64| D::F64(rows.iter().map(|r| g(&r.values)).collect());
     let mut table = Table::new("intensity_measures")
         .with(Column::new("record_id", "", "record id (records.record_id)", D::Str(rows.iter().map(|r| r.record_id.clone()).collect())))
         .with(Column::new("pga_g", "g", "peak ground acceleration", f(&|r| r.pga_g)))
@@ -64,7 +71,7 @@ pub fn intensity_measures_table(
             &format!("t_uni_{}_s", t.name),
             "s",
             &format!("uniform duration: total time |a_g| > {} g", t.threshold_g),
-            D::F64(rows.iter().map(|r| r.t_uni_s.get(i).copied().unwrap_or(f64::NAN)).collect()),
+            D::F64(rows.iter().map(|r| r.values.t_uni_s.get(i).copied().unwrap_or(f64::NAN)).collect()),
         ));
     }
     for (i, p) in periods.iter().enumerate() {
@@ -72,7 +79,7 @@ pub fn intensity_measures_table(
             &format!("sa_{}_g", p.name),
             "g",
             &format!("pseudo-spectral acceleration at T = {} s, damping {}", p.period_s, p.damping),
-            D::F64(rows.iter().map(|r| r.sa_g.get(i).copied().unwrap_or(f64::NAN)).collect()),
+            D::F64(rows.iter().map(|r| r.values.sa_g.get(i).copied().unwrap_or(f64::NAN)).collect()),
         ));
     }
     table

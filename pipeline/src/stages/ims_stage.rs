@@ -3,28 +3,7 @@ use super::PerRecordStage;
 use crate::study::{ImsParameters, G};
 use anyhow::Context;
 use rockfrag_ims::{GroundMotion, ImSettings, SpectrumSettings};
-use serde::{Deserialize, Serialize};
-
-/// Intensity measures of one record, in table units.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct ImValues {
-    /// PGA (g).
-    pub pga_g: f64,
-    /// PGV (m/s).
-    pub pgv_m_s: f64,
-    /// PGD (m).
-    pub pgd_m: f64,
-    /// Arias intensity (m/s).
-    pub arias_m_s: f64,
-    /// CAV (m/s).
-    pub cav_m_s: f64,
-    /// D5-95 (s).
-    pub d5_95_s: f64,
-    /// t_uni per threshold (s).
-    pub t_uni_s: Vec<f64>,
-    /// Sa per spectral ordinate (g).
-    pub sa_g: Vec<f64>,
-}
+pub use rockfrag_outputs::tables::intensity_measures::ImValues;
 
 /// The ims stage with its parameters.
 #[derive(Debug, Clone)]

@@ -2,7 +2,8 @@
 //!
 //! ```text
 //!   record files ──► records ──► ims      ──► intensity_measures.parquet
-//!                       │    └──► spectra  ──► spectra.parquet
+//!                       │    ├──► spectra  ──► spectra.parquet
+//!                       │    └──► responses ─► responses.parquet (analytical rocking models)
 //!                       └──► records.parquet, rejected_records.parquet
 //! ```
 //! Every stage has a name, a code version (bumped when its results would change) and JSON
@@ -13,10 +14,12 @@
 //! and what depends on it.
 mod ims_stage;
 mod records_stage;
+mod responses_stage;
 mod spectra_stage;
 
 pub use ims_stage::ImsStage;
 pub use records_stage::{RecordSummary, RecordsStage};
+pub use responses_stage::{status_name, Configuration, ResponsesStage, Structure};
 pub use spectra_stage::SpectraStage;
 
 use crate::cache::Cache;
@@ -57,6 +60,12 @@ pub const GRAPH: &[StageNode] = &[
         version: SpectraStage::VERSION,
         depends_on: &[RecordsStage::NAME],
         outputs: &["spectra.parquet"],
+    },
+    StageNode {
+        name: ResponsesStage::NAME,
+        version: ResponsesStage::VERSION,
+        depends_on: &[RecordsStage::NAME],
+        outputs: &["responses.parquet"],
     },
 ];
 

@@ -360,7 +360,7 @@ impl DormandPrince5 {
                             // segment start the function may be exactly 0 there (e.g. θ = 0 just
                             // after an impact); then look for an early excursion geometrically.
                             let mut lo = prev_t;
-                            if !(pre * g_i(prev_t) > 0.0) {
+                            if (pre * g_i(prev_t)).partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
                                 for k in 1..=60 {
                                     let tk = prev_t + (tj - prev_t) * 0.5f64.powi(k);
                                     if tk <= prev_t {
@@ -373,7 +373,7 @@ impl DormandPrince5 {
                                 }
                             }
                             let te = locate_crossing(g_i, lo, tj, pre, tol);
-                            if found.map_or(true, |(_, tf)| te < tf) {
+                            if found.is_none() || found.is_some_and(|(_, tf)| te < tf) {
                                 found = Some((i, te));
                             }
                         }

@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::block::RigidBlock;
 use crate::error::{finite, non_negative, RockingError};
+use crate::flexible::FlexibleOscillator;
 use crate::wall::PostTensionedWall;
 
 /// Standard acceleration of gravity (m/s²), used throughout.
@@ -90,24 +91,37 @@ impl RestitutionConvention {
 }
 
 /// Initial state of a simulation: rotation θ₀ (rad, `|θ₀| < π/2`) and angular velocity θ̇₀ (rad/s).
-/// Both zero means "at rest in full contact".
+/// Both zero means "at rest in full contact". The flexible oscillator also reads an initial column
+/// deformation `u₀` (m) and rate `u̇₀` (m/s) (default 0; ignored by the rigid models).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 #[serde(try_from = "InitialStateRaw")]
 pub struct InitialState {
     rotation_rad: f64,
     angular_velocity_rad_s: f64,
+    #[serde(skip_serializing_if = "is_zero")]
+    deformation_m: f64,
+    #[serde(skip_serializing_if = "is_zero")]
+    deformation_velocity_m_s: f64,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 #[derive(Deserialize)]
 struct InitialStateRaw {
     rotation_rad: f64,
     angular_velocity_rad_s: f64,
+    #[serde(default)]
+    deformation_m: f64,
+    #[serde(default)]
+    deformation_velocity_m_s: f64,
 }
 
 impl TryFrom<InitialStateRaw> for InitialState {
     type Error = RockingError;
     fn try_from(r: InitialStateRaw) -> Result<Self, Self::Error> {
-        InitialState::new(r.rotation_rad, r.angular_velocity_rad_s)
+        InitialState::new(r.rotation_rad, r.angular_velocity_rad_s)?.with_deformation(r.deformation_m, r.deformation_velocity_m_s)
     }
 }
 
@@ -123,7 +137,26 @@ impl InitialState {
                 max: OVERTURNING_ROTATION,
             });
         }
-        Ok(Self { rotation_rad, angular_velocity_rad_s: finite("angular_velocity_rad_s", angular_velocity_rad_s)? })
+        Ok(Self {
+            rotation_rad,
+            angular_velocity_rad_s: finite("angular_velocity_rad_s", angular_velocity_rad_s)?,
+            deformation_m: 0.0,
+            deformation_velocity_m_s: 0.0,
+        })
+    }
+    /// Sets the flexible oscillator's initial deformation `u₀` (m) and rate `u̇₀` (m/s), both finite.
+    pub fn with_deformation(mut self, deformation_m: f64, deformation_velocity_m_s: f64) -> Result<Self, RockingError> {
+        self.deformation_m = finite("deformation_m", deformation_m)?;
+        self.deformation_velocity_m_s = finite("deformation_velocity_m_s", deformation_velocity_m_s)?;
+        Ok(self)
+    }
+    /// u₀ (m), flexible oscillator only.
+    pub fn deformation_m(&self) -> f64 {
+        self.deformation_m
+    }
+    /// u̇₀ (m/s), flexible oscillator only.
+    pub fn deformation_velocity_m_s(&self) -> f64 {
+        self.deformation_velocity_m_s
     }
     /// At rest in full contact.
     pub fn at_rest() -> Self {
@@ -151,6 +184,14 @@ pub enum Model {
     RigidBlock(RigidBlock),
     /// Post-tensioned rigid rocking wall (thesis Ch. 4).
     PostTensionedWall(PostTensionedWall),
+    /// Flexible rocking oscillator (thesis Ch. 5, §5.2–5.3).
+    FlexibleOscillator(FlexibleOscillator),
+}
+
+impl From<FlexibleOscillator> for Model {
+    fn from(o: FlexibleOscillator) -> Self {
+        Model::FlexibleOscillator(o)
+    }
 }
 
 impl From<RigidBlock> for Model {
@@ -166,14 +207,20 @@ impl From<PostTensionedWall> for Model {
 }
 
 impl Model {
-    /// Ground acceleration magnitude (m/s²) above which the body uplifts from rest.
+    /// Ground acceleration magnitude (m/s²) above which the body uplifts from rest. For the
+    /// flexible oscillator, the quasi-static value [`FlexibleOscillator::static_uplift_threshold`]
+    /// (its uplift is decided by the deformation criterion of eq 5.5, not by `|ü_g|`).
     pub fn uplift_threshold(&self) -> f64 {
         self.sdof().uplift_threshold()
     }
+    /// The single-degree-of-freedom interface. For the flexible oscillator it is its rigid limit
+    /// (a point-mass block, used only for parameter queries: p, α, threshold); the simulation of
+    /// the flexible model never goes through it.
     pub(crate) fn sdof(&self) -> &dyn SdofRocking {
         match self {
             Model::RigidBlock(b) => b,
             Model::PostTensionedWall(w) => w,
+            Model::FlexibleOscillator(o) => o,
         }
     }
 }

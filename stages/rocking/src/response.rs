@@ -27,16 +27,18 @@ pub struct Response {
     pub impacts: u64,
     /// Peak `|F_r|` of the inerter per unit mass (N/kg = m/s²): per unit block mass `m` for the
     /// block (`F_r/m = σRθ̈cosφ`, eq 3.13), per unit seismic mass `m_sis` for the wall (eq 4.25).
-    /// Multiply by `m_ratio/g` for the wall's `F_r/W` of Fig 4.13b. 0 without inerter.
+    /// Multiply by `m_ratio/g` for the wall's `F_r/W` of Fig 4.13b. Flexible oscillator:
+    /// `|σẌ|` per unit mass `m` (eq 5.43). 0 without inerter.
     pub peak_inerter_force: f64,
     /// Wall only: peak base shear per unit weight, `V_b/W = M_r(θ)/(W·R)` (eq 4.31) while rocking,
     /// and the overturning-moment demand `m_ratio·|ü_g|·cosα/g` while in full contact.
     pub peak_base_shear: Option<f64>,
-    /// Flexible oscillator only (not implemented): peak elastic deformation (m).
+    /// Flexible oscillator only: peak `|u|`, elastic deformation of the column (m).
     pub peak_deformation_m: Option<f64>,
-    /// Flexible oscillator only (not implemented): peak drift.
+    /// Flexible oscillator only: peak total drift `max|X|/H`, where `X` is the relative horizontal
+    /// displacement of the mass (eq 5.2; `X ≈ u + Hθ` for small θ), the `x/H` of Fig 5.6.
     pub peak_drift: Option<f64>,
-    /// Flexible oscillator only (not implemented): peak absolute acceleration (g).
+    /// Flexible oscillator only: peak absolute horizontal acceleration of the mass `|Ẍ + ü_g|/g`.
     pub peak_abs_acceleration_g: Option<f64>,
     /// Time at which the simulation ended (s).
     pub end_time_s: f64,
@@ -74,6 +76,8 @@ pub struct EventRecord {
 }
 
 /// Time history, recorded at every accepted step end and at every event (both sides of a jump).
+/// For the flexible oscillator `angular_acceleration` is 0 in full contact, `inerter_force` is
+/// `σ_e Ẍ`, and `deformation`/`deformation_velocity` hold `u`, `u̇`.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct History {
     /// Time (s).
@@ -86,6 +90,12 @@ pub struct History {
     pub angular_acceleration: Vec<f64>,
     /// Inerter force per unit mass (m/s²), signed.
     pub inerter_force: Vec<f64>,
+    /// Flexible oscillator only (empty otherwise): column deformation `u` (m).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub deformation: Vec<f64>,
+    /// Flexible oscillator only (empty otherwise): deformation rate `u̇` (m/s).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub deformation_velocity: Vec<f64>,
     /// Located events in order.
     pub events: Vec<EventRecord>,
 }
@@ -100,7 +110,7 @@ impl History {
     }
 }
 
-/// Result of [`crate::simulate`].
+/// Result of [`crate::simulate()`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Simulation {
     /// Peak demands.

@@ -11,10 +11,12 @@ pub(crate) fn locate_crossing(mut g: impl FnMut(f64) -> f64, a: f64, b: f64, pre
     let (mut lo, mut hi) = (a, b);
     let mut g_lo = pre_sign * g(lo);
     let mut g_hi = pre_sign * g(hi);
-    if g_lo == 0.0 {
+    if g_lo.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+        // Already on (or at) the post side at the bracket start: the crossing happened there
+        // (e.g. a forcing jump exactly at a breakpoint).
         return lo;
     }
-    if g_hi == 0.0 || !(g_lo > 0.0) {
+    if g_hi == 0.0 {
         return hi;
     }
     // Invariant: g_lo > 0 (pre side), g_hi < 0 (post side) in the pre-sign normalised function.
@@ -30,7 +32,7 @@ pub(crate) fn locate_crossing(mut g: impl FnMut(f64) -> f64, a: f64, b: f64, pre
         } else {
             (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
         };
-        if !(x > lo.min(hi) && x < lo.max(hi)) || !x.is_finite() {
+        if !(x > lo.min(hi) && x < lo.max(hi) && x.is_finite()) {
             x = 0.5 * (lo + hi);
         }
         let gx = pre_sign * g(x);

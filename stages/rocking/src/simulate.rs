@@ -63,9 +63,7 @@ impl HybridSystem<2> for RockingPhase<'_> {
         }
     }
     fn initial_event_sign(&self, index: usize, value: f64) -> f64 {
-        if index == 0 && value == 0.0 {
-            1.0
-        } else if value > 0.0 {
+        if (index == 0 && value == 0.0) || value > 0.0 {
             1.0
         } else if value < 0.0 {
             -1.0
@@ -96,7 +94,11 @@ fn max_opt(a: Option<f64>, b: Option<f64>) -> Option<f64> {
 /// Never panics and never fails: the outcome is in [`Response::status`]. With `record_history` the
 /// time history and the list of located events are returned too.
 pub fn simulate(model: &Model, excitation: &dyn Excitation, initial: &InitialState, settings: &SolverSettings, record_history: bool) -> Simulation {
-    run_sdof(model.sdof(), excitation, initial, settings, record_history)
+    match model {
+        Model::RigidBlock(b) => run_sdof(b, excitation, initial, settings, record_history),
+        Model::PostTensionedWall(w) => run_sdof(w, excitation, initial, settings, record_history),
+        Model::FlexibleOscillator(o) => crate::flexible::run(o, excitation, initial, settings, record_history),
+    }
 }
 
 fn sign(x: f64) -> f64 {
@@ -169,7 +171,7 @@ fn scan_rest(excitation: &dyn Excitation, threshold: f64, t0: f64, t_end: f64, e
                 } else {
                     locate_crossing(|x| f(x) - threshold, t, tm, -1.0, event_tol * tm.abs().max(1.0))
                 };
-                if best.map_or(true, |(tb, _)| tc < tb) {
+                if best.is_none() || best.is_some_and(|(tb, _)| tc < tb) {
                     best = Some((tc, -s));
                 }
             }

@@ -101,7 +101,7 @@ impl SolverSettings {
             return Err(RockingError::OutOfRange { name: "rtol", value: rtol, min: 1e-14, max: 1.0 });
         }
         let atol = positive("atol", atol)?;
-        if !(max_step > 0.0) {
+        if max_step.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             return Err(RockingError::NotPositive { name: "max_step", value: max_step });
         }
         if max_steps == 0 {

@@ -235,7 +235,7 @@ pub fn read_at2(path: &str) -> (Vec<f64>, f64) {
     let header = lines.next().expect("header");
     let up = header.to_uppercase();
     let npts: usize = up.split("NPTS=").nth(1).unwrap().split(',').next().unwrap().trim().parse().unwrap();
-    let dt: f64 = up.split("DT=").nth(1).unwrap().trim().split_whitespace().next().unwrap().parse().unwrap();
+    let dt: f64 = up.split("DT=").nth(1).unwrap().split_whitespace().next().unwrap().parse().unwrap();
     let acc: Vec<f64> = lines.flat_map(|l| l.split_whitespace().map(|v| v.parse::<f64>().unwrap() * G).collect::<Vec<_>>()).collect();
     assert_eq!(acc.len(), npts);
     (acc, dt)

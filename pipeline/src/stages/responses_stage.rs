@@ -1,0 +1,124 @@
+//! The `responses` stage: every analytical structure × configuration × scale factor under each
+//! selected record component (thesis Ch. 3–4 cloud analyses).
+//!
+//! One stage instance per structure, so editing one structure reruns only its runs; the unit
+//! key covers the structure, its configurations, scale factors and solver settings, chained on
+//! the record's bytes. A run that does not converge is a row with its status, never an error.
+use super::PerRecordStage;
+use crate::structures::{frequency_parameter, half_diagonal, slenderness, ModelSpec};
+use rockfrag_outputs::tables::responses::ResponseRow;
+use rockfrag_rocking::{simulate, InitialState, Model, SampledMotion, SolveStatus, SolverSettings};
+use serde::{Deserialize, Serialize};
+
+/// One inerter configuration of a structure.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Configuration {
+    /// Name (column `configuration`).
+    pub name: String,
+    /// `none`, `single` or `clutched`.
+    #[serde(default = "default_inerter")]
+    pub inerter: String,
+    /// Apparent mass ratio σ.
+    #[serde(default)]
+    pub sigma: f64,
+}
+
+fn default_inerter() -> String {
+    "none".to_owned()
+}
+
+/// A structure of the study with its configurations, validated.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Structure {
+    /// Name (column `structure`).
+    pub name: String,
+    /// The model (inerter fields overridden per configuration).
+    pub model: ModelSpec,
+    /// Configurations.
+    pub configurations: Vec<Configuration>,
+    /// Amplitude scale factors applied to every record.
+    pub scale_factors: Vec<f64>,
+    /// Solver relative tolerance.
+    pub rtol: f64,
+}
+
+impl Structure {
+    /// The model of one configuration.
+    pub fn model_of(&self, c: &Configuration) -> Result<Model, String> {
+        self.model.with_inerter(&c.inerter, c.sigma).to_model()
+    }
+}
+
+/// The responses stage for one structure.
+#[derive(Debug, Clone)]
+pub struct ResponsesStage {
+    /// The structure.
+    pub structure: Structure,
+}
+
+/// Name of a solver status in tables, and its detail.
+pub fn status_name(status: &SolveStatus) -> (&'static str, Option<String>) {
+    match status {
+        SolveStatus::Completed => ("completed", None),
+        SolveStatus::Overturned { t } => ("overturned", Some(format!("overturned at t = {t:.4} s"))),
+        SolveStatus::MaxStepsExceeded { t, steps } => ("max_steps_exceeded", Some(format!("{steps} steps exhausted at t = {t:.4} s"))),
+        SolveStatus::StepSizeUnderflow { t } => ("step_size_underflow", Some(format!("step size underflow at t = {t:.6} s"))),
+        #[allow(unreachable_patterns)]
+        other => ("other", Some(format!("{other:?}"))),
+    }
+}
+
+fn model_kind(model: &Model) -> &'static str {
+    match model {
+        Model::RigidBlock(_) => "rigid_block",
+        Model::PostTensionedWall(_) => "post_tensioned_wall",
+        #[allow(unreachable_patterns)]
+        _ => "other",
+    }
+}
+
+impl PerRecordStage for ResponsesStage {
+    const NAME: &'static str = "responses";
+    const VERSION: u32 = 1;
+    type Output = Vec<ResponseRow>;
+
+    fn params(&self) -> serde_json::Value {
+        serde_json::to_value(&self.structure).unwrap_or_default()
+    }
+
+    fn compute(&self, record: &rockfrag_records::Record) -> anyhow::Result<Vec<ResponseRow>> {
+        let settings = SolverSettings::with_tolerances(self.structure.rtol, self.structure.rtol * 1e-3)?;
+        let mut rows = Vec::new();
+        for c in &self.structure.configurations {
+            let model = self.structure.model_of(c).map_err(anyhow::Error::msg)?;
+            for &scale in &self.structure.scale_factors {
+                let motion = SampledMotion::new(record.values.clone(), record.dt, scale)?;
+                let sim = simulate(&model, &motion, &InitialState::at_rest(), &settings, false);
+                let r = sim.response;
+                let (status, status_detail) = status_name(&r.status);
+                rows.push(ResponseRow {
+                    structure: self.structure.name.clone(),
+                    configuration: c.name.clone(),
+                    record_id: String::new(),
+                    scale_factor: scale,
+                    model: model_kind(&model).to_owned(),
+                    alpha_rad: slenderness(&model),
+                    p_rad_s: frequency_parameter(&model),
+                    half_diagonal_m: half_diagonal(&model),
+                    sigma: c.sigma,
+                    status: status.to_owned(),
+                    status_detail,
+                    uplifted: r.uplifted,
+                    overturned: r.overturned,
+                    peak_rotation_rad: r.peak_rotation_rad,
+                    peak_angular_acceleration_rad_s2: r.peak_angular_acceleration_rad_s2,
+                    impacts: r.impacts,
+                    peak_inerter_force_n_per_kg: r.peak_inerter_force,
+                    peak_base_shear_w: r.peak_base_shear,
+                });
+            }
+        }
+        Ok(rows)
+    }
+}
