@@ -135,6 +135,7 @@ fn tables() -> Vec<Table> {
         // built empty: the schema does not depend on the rows
         responses_table(&[]),
         history_table(&HistoryColumns::default()),
+        rockfrag_outputs::tables::sweep::sweep_table(&[]),
     ]
 }
 
@@ -144,7 +145,7 @@ fn every_table_column_type_and_unit_is_documented() {
     let readme = readme();
     let built = tables();
     let names: Vec<&str> = built.iter().map(|t| t.name.as_str()).collect();
-    assert_eq!(names, ["records", "intensity_measures", "spectra", "rejected_records", "responses", "history"]);
+    assert_eq!(names, ["records", "intensity_measures", "spectra", "rejected_records", "responses", "history", "sweep"]);
     for table in &built {
         let file = format!("{}.parquet", table.name);
         let docs = documented(&readme, &file);

@@ -62,5 +62,21 @@ pub fn bench(repeats: usize) -> anyhow::Result<Vec<BenchResult>> {
         });
         out.push(BenchResult { name: format!("all IMs + 100-period spectrum of the longest record ({} samples)", r.values.len()), median, min, units: 1 });
     }
+    // thesis Ch. 3 block (α = 10°, R = 3 m), bare and with a clutched pair σ = 1, on every
+    // shipped acceleration component
+    let spec: crate::structures::ModelSpec = toml::from_str("type = \"rigid_block\"\nalpha_deg = 10.0\nhalf_diagonal_m = 3.0\n")?;
+    for (label, inerter, sigma) in [("bare", "none", 0.0), ("clutched pair σ = 1", "clutched", 1.0)] {
+        let model = spec.with_inerter(inerter, sigma).to_model().map_err(anyhow::Error::msg)?;
+        let settings = rockfrag_rocking::SolverSettings::default();
+        let (median, min) = time(repeats, || {
+            let impacts: u64 = records
+                .par_iter()
+                .filter_map(|r| rockfrag_rocking::SampledMotion::new(r.values.clone(), r.dt, 1.0).ok())
+                .map(|m| rockfrag_rocking::simulate(&model, &m, &rockfrag_rocking::InitialState::at_rest(), &settings, false).response.impacts)
+                .sum();
+            std::hint::black_box(impacts);
+        });
+        out.push(BenchResult { name: format!("Ch. 3 block α = 10°, R = 3 m, {label}, all shipped acceleration components"), median, min, units: records.len() });
+    }
     Ok(out)
 }

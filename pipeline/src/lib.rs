@@ -44,3 +44,4 @@ pub mod state;
 pub mod status;
 pub mod structures;
 pub mod study;
+pub mod sweep;

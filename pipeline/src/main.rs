@@ -83,6 +83,23 @@ enum Command {
         #[arg(long)]
         history: Option<PathBuf>,
     },
+    /// Rocking spectra and overturning map of a model over the (omega_g/p, a_g/a_uplift) plane.
+    Sweep {
+        /// Case file whose [model] is swept (its [excitation] is ignored).
+        case: PathBuf,
+        /// Pulse: sine, cosine or ricker.
+        #[arg(long, default_value = "sine")]
+        pulse: String,
+        /// Frequency-ratio axis omega_g/p as START:END:COUNT.
+        #[arg(long, default_value = "1:12:50")]
+        frequency: String,
+        /// Amplitude-ratio axis a_g/a_uplift as START:END:COUNT.
+        #[arg(long, default_value = "1:10:50")]
+        amplitude: String,
+        /// Output directory (sweep.parquet and three SVG plots).
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Measure the speed targets on the shipped records.
     Bench {
         /// Repeats per benchmark.
@@ -205,6 +222,23 @@ fn real_main(cli: Cli) -> anyhow::Result<()> {
                 Some(path) => rockfrag_outputs::write_atomic(&path, json.as_bytes())?,
                 None => print!("{json}"),
             }
+        }
+        Command::Sweep { case, pulse, frequency, amplitude, out } => {
+            let model = rockfrag::sweep::load_model(&case)?;
+            let kind = match pulse.as_str() {
+                "sine" => rockfrag_rocking::PulseKind::Sine,
+                "cosine" => rockfrag_rocking::PulseKind::Cosine,
+                "ricker" => rockfrag_rocking::PulseKind::Ricker,
+                other => bail!("--pulse `{other}`: expected sine, cosine or ricker"),
+            };
+            let grid = rockfrag_rocking::SweepGrid::new(
+                rockfrag::sweep::parse_axis(&frequency, false)?,
+                rockfrag::sweep::parse_axis(&amplitude, false)?,
+            )?;
+            let label = format!("{} ({pulse} pulse)", case.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default());
+            let t = std::time::Instant::now();
+            let n = rockfrag::sweep::run_sweep(&model, kind, &grid, &out, &label)?;
+            println!("{n} points in {:.2} s -> {}", t.elapsed().as_secs_f64(), out.display());
         }
         Command::Bench { repeats } => {
             println!("rockfrag bench on {} thread(s)", rayon::current_num_threads());

@@ -41,7 +41,8 @@ pub struct ModelSpec {
     /// `rigid_block` or `post_tensioned_wall`.
     #[serde(rename = "type")]
     pub kind: String,
-    /// Slenderness α (degrees).
+    /// Slenderness α (degrees); or give `alpha_rad`.
+    #[serde(default = "nan")]
     pub alpha_deg: f64,
     /// Half-diagonal R (m).
     pub half_diagonal_m: Option<f64>,
@@ -69,6 +70,21 @@ pub struct ModelSpec {
     pub ea_over_w_tan2_alpha: Option<f64>,
     /// Wall: P0/W.
     pub p0_over_w: Option<f64>,
+    /// Flexible oscillator: slenderness α in radians (alternative to `alpha_deg`, as Table 5.1 gives it).
+    #[serde(default)]
+    pub alpha_rad: Option<f64>,
+    /// Flexible oscillator: natural circular frequency ω_n of the fixed-base oscillator (rad/s).
+    pub natural_frequency_rad_s: Option<f64>,
+    /// Flexible oscillator: damping ξ_fc in full contact.
+    pub damping: Option<f64>,
+    /// Flexible oscillator: damping ξ_up while uplifted (default 0).
+    pub uplifted_damping: Option<f64>,
+    /// Flexible oscillator: impact model `vvel` (default) or `adapted_adj`.
+    pub impact_model: Option<rockfrag_rocking::FlexibleImpactModel>,
+}
+
+fn nan() -> f64 {
+    f64::NAN
 }
 
 fn none() -> String {
@@ -95,7 +111,11 @@ impl ModelSpec {
 
     /// Build the validated model.
     pub fn to_model(&self) -> Result<Model, SpecError> {
-        let alpha = self.alpha_deg.to_radians();
+        let alpha = match (self.alpha_deg.is_nan(), self.alpha_rad) {
+            (false, None) => self.alpha_deg.to_radians(),
+            (true, Some(a)) => a,
+            _ => return Err("give exactly one of alpha_deg and alpha_rad".to_owned()),
+        };
         let inerter = self.inerter_configuration()?;
         let convention = self.restitution_convention.unwrap_or_default();
         let formulation = self.formulation.unwrap_or_default();
@@ -136,7 +156,17 @@ impl ModelSpec {
                     .with_restitution(restitution, convention);
                 PostTensionedWall::new(params).map(Model::from).map_err(|e| e.to_string())
             }
-            other => Err(format!("model type `{other}`: expected rigid_block or post_tensioned_wall")),
+            "flexible_oscillator" => {
+                let p = self.frequency_parameter_rad_s.ok_or("a flexible_oscillator needs frequency_parameter_rad_s (p)")?;
+                let wn = self.natural_frequency_rad_s.ok_or("a flexible_oscillator needs natural_frequency_rad_s (omega_n)")?;
+                let xi = self.damping.unwrap_or(0.0);
+                let params = rockfrag_rocking::FlexibleOscillatorParameters::new(alpha, p, wn, xi)
+                    .with_damping(xi, self.uplifted_damping.unwrap_or(0.0))
+                    .with_inerter(inerter)
+                    .with_impact_model(self.impact_model.unwrap_or_default());
+                rockfrag_rocking::FlexibleOscillator::new(params).map(Model::from).map_err(|e| e.to_string())
+            }
+            other => Err(format!("model type `{other}`: expected rigid_block, post_tensioned_wall or flexible_oscillator")),
         }
     }
 }
@@ -146,6 +176,7 @@ pub fn frequency_parameter(model: &Model) -> f64 {
     match model {
         Model::RigidBlock(b) => b.frequency_parameter(),
         Model::PostTensionedWall(w) => w.frequency_parameter(),
+        Model::FlexibleOscillator(f) => f.frequency_parameter(),
         #[allow(unreachable_patterns)]
         _ => f64::NAN,
     }
@@ -156,6 +187,7 @@ pub fn slenderness(model: &Model) -> f64 {
     match model {
         Model::RigidBlock(b) => b.slenderness(),
         Model::PostTensionedWall(w) => w.slenderness(),
+        Model::FlexibleOscillator(f) => f.slenderness(),
         #[allow(unreachable_patterns)]
         _ => f64::NAN,
     }
@@ -166,6 +198,7 @@ pub fn half_diagonal(model: &Model) -> f64 {
     match model {
         Model::RigidBlock(b) => b.parameters().half_diagonal,
         Model::PostTensionedWall(w) => w.parameters().half_diagonal,
+        Model::FlexibleOscillator(f) => f.half_diagonal(),
         #[allow(unreachable_patterns)]
         _ => f64::NAN,
     }

@@ -5,3 +5,4 @@ pub mod records;
 pub mod rejected;
 pub mod responses;
 pub mod spectra;
+pub mod sweep;

@@ -73,6 +73,7 @@ fn model_kind(model: &Model) -> &'static str {
     match model {
         Model::RigidBlock(_) => "rigid_block",
         Model::PostTensionedWall(_) => "post_tensioned_wall",
+        Model::FlexibleOscillator(_) => "flexible_oscillator",
         #[allow(unreachable_patterns)]
         _ => "other",
     }

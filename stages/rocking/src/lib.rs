@@ -71,7 +71,8 @@
 //!   fictitious rocking `θ̇₂ = θ̇₁((1 + σ_e)H² − B² + u²)/((u + sB)² + (1 + σ_e)H²)` with `u̇₂ = u̇₁`
 //!   (the phase of lower kinetic energy; eq 5.54 if that energy exceeds the pre-impact one). No
 //!   restitution coefficient enters either model (the loss follows from the impact kinematics).
-//!   The ADJ expressions are re-derived in `(θ, u)` (same structure as eq 5.48 and 5.51).
+//!   The ADJ expressions are re-derived in `(θ, u)`; they equal eq 5.48 and 5.51–5.52 as printed
+//!   (the reference test integrates with the printed `(R, β)` forms and agrees).
 //! * outputs: `peak_deformation_m = max|u|`; `peak_drift = max|X|/H` with the exact `X` of eq 5.2
 //!   (`≈ (u + Hθ)/H`, the `x/H` of Fig 5.6); `peak_abs_acceleration_g = max|Ẍ + ü_g|/g` (horizontal
 //!   absolute acceleration of the mass); `peak_inerter_force = max|σ_e Ẍ|` per unit mass; peak θ̈

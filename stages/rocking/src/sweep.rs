@@ -22,7 +22,12 @@
 //!     `a_g = 9 g tanα/m_ratio` with `P0/W = 5` is amplitude ratio 1.5 ("1.5 times the amplitude
 //!     required to trigger the rocking motion", §4.4.1).
 //!
-//!   With this choice amplitude ratio ≤ 1 never uplifts, for every model and formulation.
+//!   - flexible oscillator (Ch. 5): its quasi-static threshold
+//!     (`FlexibleOscillator::static_uplift_threshold`), the `a_g/(g tanα)` axis of Fig 5.11 if that
+//!     threshold is `g tanα` (not re-checked here).
+//!
+//!   With this choice amplitude ratio ≤ 1 never uplifts the rigid block or the wall, whatever the
+//!   formulation (tested); the flexible oscillator may, by dynamic amplification of its deformation.
 //! * **Normalised demands** (§3.6 and §3.7.2: "the dimensionless peak rotation `θ_max/α`, and the
 //!   dimensionless peak angular acceleration `θ̈_max/p²α`", the contour variables of Figs
 //!   3.15–3.16, 3.17 and 4.12): `θ_max/α` and `θ̈_max/(p²α)` with the same bare `p` as the

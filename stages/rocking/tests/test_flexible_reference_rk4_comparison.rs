@@ -2,14 +2,14 @@
 //! eq 5.31–5.32 in the Lagrangian coordinates (R, β) (upper-sign form; the lower-sign pivot is
 //! handled by mirror symmetry θ → −θ, u → −u, ü_g → −ü_g), re-typed here and integrated with
 //! fixed-step classical RK4; the full-contact phase eq 5.3, the uplift condition eq 5.5 (with both
-//! ξ_fc and ξ_up), VVEL impact eq 5.58, the clutch of eq 5.43 (on ẋ and ẍ of point C, eq 5.2), and
+//! ξ_fc and ξ_up), VVEL impact eq 5.58 or adapted ADJ eq 5.48–5.54 (in R, β, as printed), the clutch of eq 5.43 (on ẋ and ẍ of point C, eq 5.2), and
 //! all events located by bisection on the step fraction. The crate integrates its own (θ, u)
 //! Lagrangian with adaptive Dormand–Prince, so agreement also confirms that the crate's (θ, u)
 //! equations are eq 5.31–5.32 transformed by eq 5.1.
-//! Cases: ω_n/p = 10, α = 0.2, ξ_fc = 0.02, ξ_up = 0 (thesis defaults), bare / single σ = 0.5 /
-//! clutched σ = 0.5 under a sine pulse (ω_g = 8p, a_g = 1.5 g tanα) and a cosine pulse
+//! Cases: ω_n/p = 10, α = 0.2, ξ_fc = 0.02, ξ_up = 0 (thesis defaults), VVEL and ADJ, bare /
+//! single σ = 0.5 / clutched σ = 0.5 under a sine pulse (ω_g = 8p, a_g = 1.5 g tanα) and a cosine pulse
 //! (ω_g = 6p, a_g = 1.2 g tanα), and the bare oscillator under the first 6 s of Rinaldi
-//! (RSN1063 RRS228, a Table 5.1 record) scaled to PGA = 2 g tanα.
+//! (RSN1063 RRS228, a Table 5.1 record) scaled to PGA = 2 g tanα (VVEL).
 //! Tolerance: relative 1e-4 on peak |θ|, peak |θ̈| and peak |u| (also on drift and absolute
 //! acceleration); RK4 step ≈ 2e-5 s dividing the pulse period exactly (dt/250 for the record).
 mod common;
@@ -25,6 +25,9 @@ struct Osc {
     xi_up: f64,
     sigma: f64,
     clutched: bool,
+    /// Adapted ADJ impact (eq 5.44–5.54) instead of VVEL; `rest` = 1e-5·p·α (crate convention).
+    adj: bool,
+    rest: f64,
 }
 
 #[derive(Default, Debug)]
@@ -139,6 +142,7 @@ fn reference(o: Osc, ag: &dyn Fn(f64, f64) -> f64, duration: f64, h: f64) -> Pea
     };
     let mut i = 0usize;
     let mut guard = 0;
+    let mut last_impact = f64::NEG_INFINITY;
     while i < n {
         let t_next = (i + 1) as f64 * h;
         let tm = 0.5 * (i as f64 * h + t_next);
@@ -233,8 +237,45 @@ fn reference(o: Osc, ag: &dyn Fn(f64, f64) -> f64, duration: f64, h: f64) -> Pea
                     let (thd, u, ud) = (s * ph[1], s * ph[3], s * ph[4]);
                     fc = [u, ud + o.h * thd];
                     rocking = false;
+                    if o.adj {
+                        // Adapted ADJ in the (mirrored, upper-sign) Lagrangian variables.
+                        let [r1, rd1, b1, bd1] = y;
+                        let um = ph[3];
+                        let (bb, hh) = (o.b, o.h);
+                        let sg = se;
+                        let xd1 = -rd1 * b1.cos() + r1 * bd1 * b1.sin();
+                        let t1 = 0.5 * (rd1 * rd1 + r1 * r1 * bd1 * bd1) + 0.5 * sg * xd1 * xd1;
+                        // eq 5.48 (fictitious full contact) and 5.49.
+                        let ud_fc = -2.0 * bb * rd1 / (r1 * (1.0 + sg)) + hh * bd1 / (1.0 + sg) * (1.0 - (bb * bb - um * um) / (hh * hh))
+                            + sg / (1.0 + sg) * (-rd1 * (bb - um) / r1 + hh * bd1);
+                        let e_fc = 0.5 * (1.0 + sg) * ud_fc * ud_fc;
+                        // eq 5.52, 5.51 (fictitious rocking about the opposite corner), 5.53.
+                        let r2 = ((bb + um).powi(2) + hh * hh).sqrt();
+                        let q2 = (r2 * r2 - hh * hh).sqrt();
+                        let rd2 = -rd1 * (r1 / r2) * ((bb + um) / (bb - um));
+                        let bd2 = ((hh * hh - bb * bb + um * um) * bd1 - 2.0 * hh * bb / r1 * rd1
+                            + sg * hh * (-rd1 * (bb - um) / r1 + hh * bd1 - rd2 * (bb + um) / r2))
+                            / (r2 * r2 + sg * hh * hh);
+                        let thd2 = bd2 - hh * rd2 / (r2 * q2); // rotation rate about the new pivot (pre-impact mirrored sign)
+                        let xd2 = ph[4] + hh * thd2;
+                        let e_r = 0.5 * (rd2 * rd2 + r2 * r2 * bd2 * bd2) + 0.5 * sg * xd2 * xd2;
+                        let rock_ok = thd2 < 0.0 && thd2.abs() >= o.rest && t - last_impact >= 1e-9 / (G / (bb * bb + hh * hh).sqrt()).sqrt();
+                        let (rock, e) = if rock_ok && e_r < e_fc { (true, e_r) } else { (false, e_fc) };
+                        if e <= t1 * (1.0 + 1e-12) {
+                            if rock {
+                                rocking = true;
+                                side = -s;
+                                rb = to_rb(&o, 0.0, -thd2, side * u, side * ud);
+                                engaged = clutch_state(&o, rb, side * ag(t, tm));
+                            } else {
+                                fc = [u, s * ud_fc];
+                            }
+                        }
+                        // else eq 5.54: the VVEL state set above.
+                    }
+                    last_impact = t;
                     let a = ag(t, tm);
-                    if o.clutched {
+                    if o.clutched && !rocking {
                         let udd = fc_acc(fc[0], fc[1], a, se);
                         let pr = fc[1] * udd;
                         engaged = pr > 0.0 || fc[1] == 0.0 || udd == 0.0;
@@ -291,33 +332,38 @@ fn settings() -> SolverSettings {
 fn pulses_match_rk4_reference() {
     let (alpha, p) = (0.2f64, 1.5);
     let duration = 4.0;
-    for (label, inerter) in [
-        ("bare", InerterConfiguration::None),
-        ("single", InerterConfiguration::Single { apparent_mass_ratio: 0.5 }),
-        ("clutched", InerterConfiguration::ClutchedPair { apparent_mass_ratio: 0.5 }),
-    ] {
-        let fo = FlexibleOscillator::new(FlexibleOscillatorParameters::new(alpha, p, 10.0 * p, 0.02).with_inerter(inerter)).unwrap();
-        let o = Osc {
-            b: fo.half_width(),
-            h: fo.height(),
-            w: 10.0 * p,
-            xi_fc: 0.02,
-            xi_up: 0.0,
-            sigma: inerter.apparent_mass_ratio(),
-            clutched: matches!(inerter, InerterConfiguration::ClutchedPair { .. }),
-        };
-        for (shape, wg, amp) in [("sine", 8.0 * p, 1.5 * G * alpha.tan()), ("cosine", 6.0 * p, 1.2 * G * alpha.tan())] {
-            let tp = 2.0 * std::f64::consts::PI / wg;
-            let (sim, refr) = if shape == "sine" {
-                let exc = SinePulse::new(amp, wg, duration).unwrap();
-                let ag = move |t: f64, tm: f64| if tm < tp { amp * (wg * t).sin() } else { 0.0 };
-                (simulate(&Model::from(fo), &exc, &InitialState::at_rest(), &settings(), false), reference(o, &ag, duration, tp / (tp / 2e-5).round()))
-            } else {
-                let exc = CosinePulse::new(amp, wg, duration).unwrap();
-                let ag = move |t: f64, tm: f64| if tm < tp { amp * (wg * t).cos() } else { 0.0 };
-                (simulate(&Model::from(fo), &exc, &InitialState::at_rest(), &settings(), false), reference(o, &ag, duration, tp / (tp / 2e-5).round()))
+    for impact in [FlexibleImpactModel::Vvel, FlexibleImpactModel::AdaptedAdj] {
+        for (label, inerter) in [
+            ("bare", InerterConfiguration::None),
+            ("single", InerterConfiguration::Single { apparent_mass_ratio: 0.5 }),
+            ("clutched", InerterConfiguration::ClutchedPair { apparent_mass_ratio: 0.5 }),
+        ] {
+            let fo = FlexibleOscillator::new(FlexibleOscillatorParameters::new(alpha, p, 10.0 * p, 0.02).with_inerter(inerter).with_impact_model(impact)).unwrap();
+            let o = Osc {
+                b: fo.half_width(),
+                h: fo.height(),
+                w: 10.0 * p,
+                xi_fc: 0.02,
+                xi_up: 0.0,
+                sigma: inerter.apparent_mass_ratio(),
+                clutched: matches!(inerter, InerterConfiguration::ClutchedPair { .. }),
+                adj: impact == FlexibleImpactModel::AdaptedAdj,
+                rest: 1e-5 * p * alpha,
             };
-            check(&format!("{label} {shape}"), &sim.response, &refr);
+            for (shape, wg, amp) in [("sine", 8.0 * p, 1.5 * G * alpha.tan()), ("cosine", 6.0 * p, 1.2 * G * alpha.tan())] {
+                let tp = 2.0 * std::f64::consts::PI / wg;
+                let h = tp / (tp / 2e-5).round();
+                let (sim, refr) = if shape == "sine" {
+                    let exc = SinePulse::new(amp, wg, duration).unwrap();
+                    let ag = move |t: f64, tm: f64| if tm < tp { amp * (wg * t).sin() } else { 0.0 };
+                    (simulate(&Model::from(fo), &exc, &InitialState::at_rest(), &settings(), false), reference(o, &ag, duration, h))
+                } else {
+                    let exc = CosinePulse::new(amp, wg, duration).unwrap();
+                    let ag = move |t: f64, tm: f64| if tm < tp { amp * (wg * t).cos() } else { 0.0 };
+                    (simulate(&Model::from(fo), &exc, &InitialState::at_rest(), &settings(), false), reference(o, &ag, duration, h))
+                };
+                check(&format!("{impact:?} {label} {shape}"), &sim.response, &refr);
+            }
         }
     }
 }
@@ -342,7 +388,7 @@ fn rinaldi_record_matches_rk4_reference() {
         }
         scale * (acc[k] + (acc[k + 1] - acc[k]) * (t - k as f64 * dt) / dt)
     };
-    let o = Osc { b: fo.half_width(), h: fo.height(), w: 10.0 * p, xi_fc: 0.02, xi_up: 0.0, sigma: 0.0, clutched: false };
+    let o = Osc { b: fo.half_width(), h: fo.height(), w: 10.0 * p, xi_fc: 0.02, xi_up: 0.0, sigma: 0.0, clutched: false, adj: false, rest: 1e-5 * p * alpha };
     let refr = reference(o, &ag, duration, dt / 250.0);
     check("bare Rinaldi RRS228", &sim.response, &refr);
 }
