@@ -78,5 +78,22 @@ pub fn bench(repeats: usize) -> anyhow::Result<Vec<BenchResult>> {
         });
         out.push(BenchResult { name: format!("Ch. 3 block α = 10°, R = 3 m, {label}, all shipped acceleration components"), median, min, units: records.len() });
     }
+    // a 50 × 50 rocking spectrum / overturning map of the Ch. 3 block with a single inerter σ = 1
+    let model = spec.with_inerter("single", 1.0).to_model().map_err(anyhow::Error::msg)?;
+    let grid = rockfrag_rocking::SweepGrid::new(
+        rockfrag_rocking::SweepGrid::linear_axis(1.0, 12.0, 50)?,
+        rockfrag_rocking::SweepGrid::linear_axis(1.0, 10.0, 50)?,
+    )?;
+    let sweep_settings = rockfrag_rocking::SweepSettings::default();
+    let points = grid.points();
+    let (median, min) = time(repeats, || {
+        let n: usize = points
+            .par_iter()
+            .filter_map(|p| rockfrag_rocking::evaluate(&model, rockfrag_rocking::PulseKind::Sine, p, &sweep_settings).ok())
+            .filter(|r| r.overturned)
+            .count();
+        std::hint::black_box(n);
+    });
+    out.push(BenchResult { name: "50 x 50 sine-pulse sweep, Ch. 3 block, single inerter σ = 1".into(), median, min, units: points.len() });
     Ok(out)
 }

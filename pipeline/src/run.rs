@@ -118,6 +118,15 @@ fn record_row(input: &InputFile, s: &SelectedRecord, catalogue: &Catalogue) -> R
     }
 }
 
+/// The units of work of a per-record stage: the selected records.
+fn units_of<'a>(records: &'a RecordsPlan, inputs: &'a [InputFile]) -> Vec<Unit<'a>> {
+    records
+        .selected
+        .iter()
+        .map(|s| Unit { record_id: &s.record_id, upstream_key: &s.unit_key, input: &inputs[s.input] })
+        .collect()
+}
+
 /// Run a per-record stage if stale, building its table from cached or computed units.
 fn run_per_record<S: PerRecordStage>(
     stage: &S,
@@ -132,15 +141,7 @@ fn run_per_record<S: PerRecordStage>(
     let (_, state) = plan::plan_per_record(stage, records);
     let mut counts = ExecutionCounts::default();
     let wrote = write_stage(out, run_state, S::NAME, state, || {
-        let units: Vec<Unit<'_>> = records
-            .selected
-            .iter()
-            .map(|s| Unit {
-                record_id: &s.record_id,
-                upstream_key: &s.unit_key,
-                input: &inputs[s.input],
-            })
-            .collect();
+        let units = units_of(records, inputs);
         let (values, c) = execute(stage, &units, cache, progress)?;
         counts = c;
         Ok(build(&records.selected, values.into_iter().map(|(_, v)| v).collect()))
@@ -274,11 +275,7 @@ fn run_responses(
     let state = plan::plan_responses(&stages, records);
     let mut counts = ExecutionCounts::default();
     let wrote = write_stage(out, run_state, ResponsesStage::NAME, state, || {
-        let units: Vec<Unit<'_>> = records
-            .selected
-            .iter()
-            .map(|s| Unit { record_id: &s.record_id, upstream_key: &s.unit_key, input: &inputs[s.input] })
-            .collect();
+        let units = units_of(records, inputs);
         let mut rows: Vec<ResponseRow> = Vec::new();
         for stage in &stages {
             let (values, c) = execute(stage, &units, cache, progress)?;

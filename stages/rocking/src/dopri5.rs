@@ -120,6 +120,20 @@ pub enum SegmentEnd {
     StepSizeUnderflow,
 }
 
+impl SegmentEnd {
+    /// The final status of a simulation whose segment ended this way at time `t`, or `None` for
+    /// an event (the driver handles it and continues).
+    pub fn terminal_status(self, t: f64, stats: &crate::solver::SolveStats) -> Option<crate::solver::SolveStatus> {
+        use crate::solver::SolveStatus;
+        match self {
+            SegmentEnd::Reached => Some(SolveStatus::Completed),
+            SegmentEnd::MaxSteps => Some(SolveStatus::MaxStepsExceeded { t, steps: stats.steps + stats.rejected }),
+            SegmentEnd::StepSizeUnderflow => Some(SolveStatus::StepSizeUnderflow { t }),
+            SegmentEnd::Event { .. } => None,
+        }
+    }
+}
+
 /// Result of [`DormandPrince5::integrate`].
 #[derive(Debug, Clone, Copy)]
 pub struct Segment<const N: usize> {

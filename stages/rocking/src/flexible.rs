@@ -639,20 +639,13 @@ pub(crate) fn run(osc: &FlexibleOscillator, excitation: &dyn Excitation, initial
         t = seg.t;
         y = seg.y;
         h_next = Some(seg.h_next);
-        let index = match seg.end {
-            SegmentEnd::Reached => {
-                status = SolveStatus::Completed;
-                break;
-            }
-            SegmentEnd::MaxSteps => {
-                status = SolveStatus::MaxStepsExceeded { t, steps: stats.steps + stats.rejected };
-                break;
-            }
-            SegmentEnd::StepSizeUnderflow => {
-                status = SolveStatus::StepSizeUnderflow { t };
-                break;
-            }
-            SegmentEnd::Event { index } => index,
+        if let Some(end) = seg.end.terminal_status(t, &stats) {
+            status = end;
+            break;
+        }
+        let SegmentEnd::Event { index } = seg.end else {
+            status = SolveStatus::Completed; // unreachable: every other end is terminal above
+            break;
         };
         let clutch_base = if rocking { 2 } else { 4 };
         if index >= clutch_base {

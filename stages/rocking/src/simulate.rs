@@ -274,19 +274,11 @@ fn run_sdof(model: &dyn SdofRocking, excitation: &dyn Excitation, initial: &Init
         t = seg.t;
         y = seg.y;
         h_next = Some(seg.h_next);
+        if let Some(end) = seg.end.terminal_status(t, &stats) {
+            status = end;
+            break;
+        }
         match seg.end {
-            SegmentEnd::Reached => {
-                status = SolveStatus::Completed;
-                break;
-            }
-            SegmentEnd::MaxSteps => {
-                status = SolveStatus::MaxStepsExceeded { t, steps: stats.steps + stats.rejected };
-                break;
-            }
-            SegmentEnd::StepSizeUnderflow => {
-                status = SolveStatus::StepSizeUnderflow { t };
-                break;
-            }
             SegmentEnd::Event { index: 1 } => {
                 stats.events += 1;
                 peaks.rotation = peaks.rotation.max(OVERTURNING_ROTATION);
@@ -318,6 +310,11 @@ fn run_sdof(model: &dyn SdofRocking, excitation: &dyn Excitation, initial: &Init
                 if let Some(h) = history.as_mut() {
                     h.events.push(EventRecord { t, kind: EventKind::Impact, angular_velocity_before: v1, angular_velocity_after: v2 });
                 }
+            }
+            // terminal ends were handled above
+            SegmentEnd::Reached | SegmentEnd::MaxSteps | SegmentEnd::StepSizeUnderflow => {
+                status = SolveStatus::Completed;
+                break;
             }
             SegmentEnd::Event { .. } => {
                 // Clutch switch (θ̇ or Q changed sign): θ̇·Q changes sign, so the clutch toggles.
