@@ -85,6 +85,16 @@ fn default_run_writes_all_tables_with_units_and_reruns_for_free() {
         assert_eq!(uplifted[i], pga[&record[i]] > threshold, "{} {}", structure[i], record[i]);
         assert!(["completed", "overturned"].contains(&status[i].as_str()), "{} {}: {}", structure[i], record[i], status[i]);
     }
+    // t_uni at each model's own uplift acceleration equals the ims stage's t_uni at the same
+    // threshold computed from the study (1e-12 relative: the two thresholds are computed by
+    // different code, g·tanα in rockfrag-rocking and the study's rule, and may differ by an ulp)
+    let t_uni = floats(&responses, "t_uni_s");
+    let block_t: std::collections::HashMap<String, f64> = strings(&ims, "record_id").into_iter().zip(floats(&ims, "t_uni_block_alpha10_s")).collect();
+    let wall_t: std::collections::HashMap<String, f64> = strings(&ims, "record_id").into_iter().zip(floats(&ims, "t_uni_pt_wall_alpha10_s")).collect();
+    for i in 0..responses.num_rows() {
+        let want = if structure[i] == "pt_wall" { wall_t[&record[i]] } else { block_t[&record[i]] };
+        assert!((t_uni[i] - want).abs() <= 1e-12 * want.max(1e-3), "{} {}: {} vs {want}", structure[i], record[i], t_uni[i]);
+    }
 
     // second run: nothing to do, nothing rewritten
     let before = published(&out);

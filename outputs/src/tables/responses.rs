@@ -40,6 +40,10 @@ pub struct ResponseRow {
     pub peak_inerter_force_n_per_kg: f64,
     /// Peak base shear per unit weight (walls).
     pub peak_base_shear_w: Option<f64>,
+    /// Uplift acceleration of the model (g): g·tanα (eq 3.1), eq 4.21 for walls, eq 5.5 (static).
+    pub uplift_acceleration_g: f64,
+    /// Uniform duration of the scaled record at the model's own uplift acceleration (s).
+    pub t_uni_s: f64,
 }
 
 /// Build the `responses` table.
@@ -68,4 +72,7 @@ pub fn responses_table(rows: &[ResponseRow]) -> Table {
         .with(Column::new("impacts", "1", "number of impacts", D::U64(rows.iter().map(|r| r.impacts).collect())))
         .with(Column::new("peak_inerter_force_n_per_kg", "N/kg", "peak inerter force per unit rocking mass", f(&|r| r.peak_inerter_force_n_per_kg)))
         .with(Column::new("peak_base_shear_w", "1", "peak base shear / weight (walls)", D::OptF64(rows.iter().map(|r| r.peak_base_shear_w).collect())))
+        .with(Column::new("uplift_acceleration_g", "g", "uplift acceleration of the model (eq 3.1, 4.21, 5.5)", f(&|r| r.uplift_acceleration_g)))
+        .with(Column::new("t_uni_s", "s", "uniform duration of the scaled record at the model's uplift acceleration", f(&|r| r.t_uni_s)))
+        .with(Column::new("p_t_uni", "1", "dimensionless uniform duration p * t_uni", f(&|r| r.p_rad_s * r.t_uni_s)))
 }

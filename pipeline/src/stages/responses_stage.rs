@@ -8,6 +8,7 @@ use super::PerRecordStage;
 use crate::structures::{frequency_parameter, half_diagonal, slenderness, ModelSpec};
 use rockfrag_outputs::tables::responses::ResponseRow;
 use rockfrag_rocking::{simulate, InitialState, Model, SampledMotion, SolveStatus, SolverSettings};
+use crate::study::G;
 use serde::{Deserialize, Serialize};
 
 /// One inerter configuration of a structure.
@@ -79,9 +80,15 @@ fn model_kind(model: &Model) -> &'static str {
     }
 }
 
+/// t_uni of the record scaled by `scale` at `threshold` (m/s²): |s·a| > T ⇔ |a| > T/s.
+fn t_uni(record: &rockfrag_records::Record, scale: f64, threshold: f64) -> anyhow::Result<f64> {
+    let motion = rockfrag_ims::GroundMotion::new(&record.values, record.dt)?;
+    Ok(rockfrag_ims::uniform_duration(&motion, threshold / scale)?)
+}
+
 impl PerRecordStage for ResponsesStage {
     const NAME: &'static str = "responses";
-    const VERSION: u32 = 1;
+    const VERSION: u32 = 2;
     type Output = Vec<ResponseRow>;
 
     fn params(&self) -> serde_json::Value {
@@ -117,6 +124,8 @@ impl PerRecordStage for ResponsesStage {
                     impacts: r.impacts,
                     peak_inerter_force_n_per_kg: r.peak_inerter_force,
                     peak_base_shear_w: r.peak_base_shear,
+                    uplift_acceleration_g: model.uplift_threshold() / G,
+                    t_uni_s: t_uni(record, scale, model.uplift_threshold())?,
                 });
             }
         }
