@@ -41,4 +41,4 @@ pub use parquet_io::{read_table, table_to_parquet_bytes, write_table, CREATED_BY
 /// Standard gravity g = 9.80665 m/s² (the same constant as `rockfrag-records`).
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
-pub use table::{Column, ColumnData, Table, DESCRIPTION_KEY, UNIT_KEY};
+pub use table::{to_csv, Column, ColumnData, Table, DESCRIPTION_KEY, UNIT_KEY};

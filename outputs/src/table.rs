@@ -273,3 +273,43 @@ impl Table {
         Ok(table)
     }
 }
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_owned()
+    }
+}
+
+/// The table as CSV: a header row, a units row (`#unit,...`), then the rows; floats in their
+/// shortest round-trip form, nulls empty.
+pub fn to_csv(table: &Table) -> String {
+    let mut out = String::new();
+    let names: Vec<String> = table.columns.iter().map(|c| csv_field(&c.name)).collect();
+    out.push_str(&names.join(","));
+    out.push('\n');
+    let units: Vec<String> = table.columns.iter().map(|c| csv_field(&c.unit)).collect();
+    out.push_str("#unit,");
+    out.push_str(&units[1.min(units.len())..].join(","));
+    out.push('\n');
+    for i in 0..table.num_rows() {
+        let cells: Vec<String> = table
+            .columns
+            .iter()
+            .map(|c| match &c.data {
+                ColumnData::F64(v) => v[i].to_string(),
+                ColumnData::OptF64(v) => v[i].map(|x| x.to_string()).unwrap_or_default(),
+                ColumnData::OptI64(v) => v[i].map(|x| x.to_string()).unwrap_or_default(),
+                ColumnData::U64(v) => v[i].to_string(),
+                ColumnData::Str(v) => csv_field(&v[i]),
+                ColumnData::OptStr(v) => v[i].as_deref().map(csv_field).unwrap_or_default(),
+                ColumnData::Bool(v) => v[i].to_string(),
+                ColumnData::OptBool(v) => v[i].map(|x| x.to_string()).unwrap_or_default(),
+            })
+            .collect();
+        out.push_str(&cells.join(","));
+        out.push('\n');
+    }
+    out
+}

@@ -136,6 +136,9 @@ fn tables() -> Vec<Table> {
         responses_table(&[]),
         history_table(&HistoryColumns::default()),
         rockfrag_outputs::tables::sweep::sweep_table(&[]),
+        rockfrag_outputs::tables::demand_models::demand_models_table(&[]),
+        rockfrag_outputs::tables::fragilities::fragilities_table(&[]),
+        rockfrag_outputs::tables::ida_points::ida_points_table(&[], "pga_g", "g"),
     ]
 }
 
@@ -145,7 +148,7 @@ fn every_table_column_type_and_unit_is_documented() {
     let readme = readme();
     let built = tables();
     let names: Vec<&str> = built.iter().map(|t| t.name.as_str()).collect();
-    assert_eq!(names, ["records", "intensity_measures", "spectra", "rejected_records", "responses", "history", "sweep"]);
+    assert_eq!(names, ["records", "intensity_measures", "spectra", "rejected_records", "responses", "history", "sweep", "demand_models", "fragilities", "ida_points"]);
     for table in &built {
         let file = format!("{}.parquet", table.name);
         let docs = documented(&readme, &file);

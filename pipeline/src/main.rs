@@ -100,6 +100,11 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Print a Parquet table written by rockfrag as CSV (header row, then a units row).
+    Show {
+        /// Parquet file.
+        table: PathBuf,
+    },
     /// Measure the speed targets on the shipped records.
     Bench {
         /// Repeats per benchmark.
@@ -239,6 +244,10 @@ fn real_main(cli: Cli) -> anyhow::Result<()> {
             let t = std::time::Instant::now();
             let n = rockfrag::sweep::run_sweep(&model, kind, &grid, &out, &label)?;
             println!("{n} points in {:.2} s -> {}", t.elapsed().as_secs_f64(), out.display());
+        }
+        Command::Show { table } => {
+            let t = rockfrag_outputs::read_table(&table)?;
+            print!("{}", rockfrag_outputs::to_csv(&t));
         }
         Command::Bench { repeats } => {
             println!("rockfrag bench on {} thread(s)", rayon::current_num_threads());

@@ -254,3 +254,16 @@ pub fn plan_responses(stages: &[crate::stages::ResponsesStage], records: &Record
         outputs: BTreeMap::new(),
     }
 }
+
+/// Plan an aggregate stage (no per-record units) that reads the tables of `upstream` stages.
+pub fn plan_aggregate(name: &str, version: u32, params: serde_json::Value, upstream: &[(&str, &StageState)]) -> StageState {
+    let keys: Vec<&str> = upstream.iter().map(|(_, s)| s.key.as_str()).collect();
+    StageState {
+        version,
+        key: stage_key(name, version, &params, &keys),
+        params,
+        upstream: upstream.iter().map(|(n, s)| ((*n).to_owned(), s.key.clone())).collect(),
+        units: BTreeMap::new(),
+        outputs: BTreeMap::new(),
+    }
+}

@@ -250,6 +250,8 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
 
     if !study.structures.is_empty() {
         stages.push(run_responses(study, &inputs, &records, out, &cache, &options.progress, &mut run_state)?);
+        stages.push(run_demand_models(out, &mut run_state)?);
+        stages.push(run_fragilities(study, &inputs, &records, out, &cache, &mut run_state)?);
     }
 
     write_manifest(study, out, &inputs, &records, &run_state)?;
@@ -291,6 +293,57 @@ fn run_responses(
         Ok(vec![responses_table(&rows)])
     })?;
     Ok(StageReport { name: ResponsesStage::NAME, wrote, counts })
+}
+
+/// The demand-models stage: reads `responses` and `intensity_measures` back from `out`.
+fn run_demand_models(out: &Path, run_state: &mut RunState) -> anyhow::Result<StageReport> {
+    use crate::stages::demand_models_stage as dm;
+    let (Some(responses), Some(ims)) = (run_state.stages.get(ResponsesStage::NAME).cloned(), run_state.stages.get(ImsStage::NAME).cloned()) else {
+        bail!("the demand_models stage needs the responses and ims stages");
+    };
+    let state = plan::plan_aggregate(dm::NAME, dm::VERSION, serde_json::json!({}), &[(ResponsesStage::NAME, &responses), (ImsStage::NAME, &ims)]);
+    let mut computed = 0;
+    let wrote = write_stage(out, run_state, dm::NAME, state, || {
+        let responses = rockfrag_outputs::read_table(&out.join("responses.parquet"))?;
+        let ims = rockfrag_outputs::read_table(&out.join("intensity_measures.parquet"))?;
+        let rows = dm::demand_models(&dm::runs(&responses, &ims)?);
+        computed = rows.len();
+        Ok(vec![rockfrag_outputs::tables::demand_models::demand_models_table(&rows)])
+    })?;
+    Ok(StageReport { name: dm::NAME, wrote, counts: ExecutionCounts { cached: 0, computed } })
+}
+
+/// Parameters of the fragilities stage.
+pub fn fragilities_params(study: &Study) -> serde_json::Value {
+    serde_json::json!({
+        "limit_states": study.structures.iter().map(|s| (s.name.clone(), serde_json::to_value(&s.limit_states).unwrap_or_default())).collect::<BTreeMap<_, _>>(),
+        "cloud_to_ida": serde_json::to_value(rockfrag_fragility::CloudToIdaSettings::default()).unwrap_or_default(),
+        "mle": serde_json::to_value(rockfrag_fragility::MleSettings::default()).unwrap_or_default(),
+    })
+}
+
+/// The fragilities stage: overturning MLE, cloud and cloud-to-IDA (with cached reruns).
+fn run_fragilities(study: &Study, inputs: &[InputFile], records: &RecordsPlan, out: &Path, cache: &Cache, run_state: &mut RunState) -> anyhow::Result<StageReport> {
+    use crate::stages::fragilities_stage as fr;
+    let (Some(responses), Some(ims)) = (run_state.stages.get(ResponsesStage::NAME).cloned(), run_state.stages.get(ImsStage::NAME).cloned()) else {
+        bail!("the fragilities stage needs the responses and ims stages");
+    };
+    let state = plan::plan_aggregate(fr::NAME, fr::VERSION, fragilities_params(study), &[(ResponsesStage::NAME, &responses), (ImsStage::NAME, &ims)]);
+    let mut computed = 0;
+    let wrote = write_stage(out, run_state, fr::NAME, state, || {
+        let responses = rockfrag_outputs::read_table(&out.join("responses.parquet"))?;
+        let ims = rockfrag_outputs::read_table(&out.join("intensity_measures.parquet"))?;
+        let runs = crate::stages::demand_models_stage::runs(&responses, &ims)?;
+        let mut rows = fr::overturning(&runs);
+        let (limit_rows, ida) = fr::limit_states(&study.structures, &runs, records, inputs, cache)?;
+        rows.extend(limit_rows);
+        computed = ida.len();
+        Ok(vec![
+            rockfrag_outputs::tables::fragilities::fragilities_table(&rows),
+            rockfrag_outputs::tables::ida_points::ida_points_table(&ida, "pga_g", "g"),
+        ])
+    })?;
+    Ok(StageReport { name: fr::NAME, wrote, counts: ExecutionCounts { cached: 0, computed } })
 }
 
 fn write_manifest(study: &Study, out: &Path, inputs: &[InputFile], records: &RecordsPlan, run_state: &RunState) -> anyhow::Result<()> {

@@ -54,7 +54,7 @@ pub fn status(study: &Study, out: &Path) -> anyhow::Result<Vec<StageStatus>> {
             reasons: vec![format!("{} input file(s) new, changed or never read: {shown}", unread.len())],
         };
         let mut all = vec![first];
-        for node in GRAPH.iter().skip(1).filter(|n| n.name != ResponsesStage::NAME || !study.structures.is_empty()) {
+        for node in GRAPH.iter().skip(1).filter(|n| !study.structures.is_empty() || ![ResponsesStage::NAME, crate::stages::demand_models_stage::NAME, crate::stages::fragilities_stage::NAME].contains(&n.name)) {
             all.push(StageStatus { name: node.name, reasons: vec!["upstream stage `records` is stale".to_owned()] });
         }
         return Ok(all);
@@ -78,6 +78,12 @@ pub fn status(study: &Study, out: &Path) -> anyhow::Result<Vec<StageStatus>> {
             name: ResponsesStage::NAME,
             reasons: plan::stale_reasons(ResponsesStage::NAME, &responses, &state, out, &outputs_of(ResponsesStage::NAME)),
         });
+        use crate::stages::demand_models_stage as dm;
+        let demand = plan::plan_aggregate(dm::NAME, dm::VERSION, serde_json::json!({}), &[(ResponsesStage::NAME, &responses), (ImsStage::NAME, &ims)]);
+        all.push(StageStatus { name: dm::NAME, reasons: plan::stale_reasons(dm::NAME, &demand, &state, out, &outputs_of(dm::NAME)) });
+        use crate::stages::fragilities_stage as fr;
+        let fragilities = plan::plan_aggregate(fr::NAME, fr::VERSION, crate::run::fragilities_params(study), &[(ResponsesStage::NAME, &responses), (ImsStage::NAME, &ims)]);
+        all.push(StageStatus { name: fr::NAME, reasons: plan::stale_reasons(fr::NAME, &fragilities, &state, out, &outputs_of(fr::NAME)) });
     }
     Ok(all)
 }

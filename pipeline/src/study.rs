@@ -66,6 +66,8 @@ struct StructureEntry {
     #[serde(default)]
     scale_factors: Vec<f64>,
     rtol: Option<f64>,
+    #[serde(default)]
+    limit_states: Vec<crate::stages::LimitState>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -356,12 +358,19 @@ impl Study {
             if !(rtol.is_finite() && (1e-14..1e-2).contains(&rtol)) {
                 return Err(invalid(&format!("{key}.rtol"), format!("must be in [1e-14, 1e-2), got {rtol}")));
             }
+            for (j, ls) in entry.limit_states.iter().enumerate() {
+                const EDPS: [&str; 4] = ["peak_rotation_rad", "peak_r_theta_ddot_g", "peak_rotation_over_alpha", "peak_angular_acceleration_over_p2_alpha"];
+                if !EDPS.contains(&ls.edp.as_str()) || !(ls.capacity.is_finite() && ls.capacity > 0.0) {
+                    return Err(invalid(&format!("{key}.limit_states[{j}]"), format!("edp must be one of {EDPS:?} and capacity > 0; got `{}`, {}", ls.edp, ls.capacity)));
+                }
+            }
             structures.push(crate::stages::Structure {
                 name: entry.name.clone(),
                 model: entry.model.clone(),
                 configurations,
                 scale_factors,
                 rtol,
+                limit_states: entry.limit_states.clone(),
             });
         }
         Ok(Study {

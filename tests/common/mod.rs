@@ -50,7 +50,8 @@ pub fn floats(t: &Table, name: &str) -> Vec<f64> {
     match &t.column(name).unwrap_or_else(|| panic!("column {name}")).data {
         ColumnData::F64(v) => v.clone(),
         ColumnData::OptF64(v) => v.iter().map(|x| x.unwrap_or(f64::NAN)).collect(),
-        other => panic!("{name} is not a float column: {other:?}"),
+        ColumnData::U64(v) => v.iter().map(|&x| x as f64).collect(),
+        other => panic!("{name} is not a numeric column: {other:?}"),
     }
 }
 

@@ -4,6 +4,9 @@
 //!   record files ──► records ──► ims      ──► intensity_measures.parquet
 //!                       │    ├──► spectra  ──► spectra.parquet
 //!                       │    └──► responses ─► responses.parquet (analytical rocking models)
+//!                       │              ├──► demand_models ─► demand_models.parquet (+ ims)
+//!                       │              └──► fragilities ─► fragilities.parquet, ida_points.parquet
+//!                       │                   (MLE, cloud, cloud-to-IDA with cached reruns)
 //!                       └──► records.parquet, rejected_records.parquet
 //! ```
 //! Every stage has a name, a code version (bumped when its results would change) and JSON
@@ -12,6 +15,8 @@
 //! `H(stage, version, params, upstream stage keys, all unit keys)`. Adding one record therefore
 //! recomputes only that record, and changing a stage's parameters recomputes only that stage
 //! and what depends on it.
+pub mod demand_models_stage;
+pub mod fragilities_stage;
 mod ims_stage;
 mod records_stage;
 mod responses_stage;
@@ -19,7 +24,7 @@ mod spectra_stage;
 
 pub use ims_stage::ImsStage;
 pub use records_stage::{RecordSummary, RecordsStage};
-pub use responses_stage::{status_name, Configuration, ResponsesStage, Structure};
+pub use responses_stage::{run_one, solver_settings, status_name, Configuration, LimitState, ResponsesStage, Structure};
 pub use spectra_stage::SpectraStage;
 
 use crate::cache::Cache;
@@ -66,6 +71,18 @@ pub const GRAPH: &[StageNode] = &[
         version: ResponsesStage::VERSION,
         depends_on: &[RecordsStage::NAME],
         outputs: &["responses.parquet"],
+    },
+    StageNode {
+        name: demand_models_stage::NAME,
+        version: demand_models_stage::VERSION,
+        depends_on: &[ResponsesStage::NAME, ImsStage::NAME],
+        outputs: &["demand_models.parquet"],
+    },
+    StageNode {
+        name: fragilities_stage::NAME,
+        version: fragilities_stage::VERSION,
+        depends_on: &[ResponsesStage::NAME, ImsStage::NAME],
+        outputs: &["fragilities.parquet", "ida_points.parquet"],
     },
 ];
 

@@ -42,6 +42,38 @@ pub struct Structure {
     pub scale_factors: Vec<f64>,
     /// Solver relative tolerance.
     pub rtol: f64,
+    /// Limit states for cloud and cloud-to-IDA fragilities (DCR = EDP / capacity).
+    #[serde(default)]
+    pub limit_states: Vec<LimitState>,
+}
+
+/// A demand limit state: `edp` (a responses column) reaching `capacity`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LimitState {
+    /// EDP: `peak_rotation_rad`, `peak_r_theta_ddot_g`, `peak_rotation_over_alpha` or
+    /// `peak_angular_acceleration_over_p2_alpha`.
+    pub edp: String,
+    /// Capacity in the EDP's unit.
+    pub capacity: f64,
+}
+
+impl LimitState {
+    /// The EDP value of a run.
+    pub fn edp_of(&self, r: &ResponseRow) -> Option<f64> {
+        Some(match self.edp.as_str() {
+            "peak_rotation_rad" => r.peak_rotation_rad,
+            "peak_r_theta_ddot_g" => r.half_diagonal_m * r.peak_angular_acceleration_rad_s2 / G,
+            "peak_rotation_over_alpha" => r.peak_rotation_rad / r.alpha_rad,
+            "peak_angular_acceleration_over_p2_alpha" => r.peak_angular_acceleration_rad_s2 / (r.p_rad_s * r.p_rad_s * r.alpha_rad),
+            _ => return None,
+        })
+    }
+
+    /// Name in tables, e.g. `peak_rotation_rad>=0.0075`.
+    pub fn name(&self) -> String {
+        format!("{}>={}", self.edp, self.capacity)
+    }
 }
 
 impl Structure {
@@ -80,6 +112,49 @@ fn model_kind(model: &Model) -> &'static str {
     }
 }
 
+/// One run of `model` (configuration `c` of `structure`) under `record` scaled by `scale`; the
+/// row's `record_id` is left empty for the caller.
+pub fn run_one(
+    structure: &Structure,
+    c: &Configuration,
+    model: &Model,
+    record: &rockfrag_records::Record,
+    scale: f64,
+    settings: &SolverSettings,
+) -> anyhow::Result<ResponseRow> {
+    let motion = SampledMotion::new(record.values.clone(), record.dt, scale)?;
+    let sim = simulate(model, &motion, &InitialState::at_rest(), settings, false);
+    let r = sim.response;
+    let (status, status_detail) = status_name(&r.status);
+    Ok(ResponseRow {
+        structure: structure.name.clone(),
+        configuration: c.name.clone(),
+        record_id: String::new(),
+        scale_factor: scale,
+        model: model_kind(model).to_owned(),
+        alpha_rad: slenderness(model),
+        p_rad_s: frequency_parameter(model),
+        half_diagonal_m: half_diagonal(model),
+        sigma: c.sigma,
+        status: status.to_owned(),
+        status_detail,
+        uplifted: r.uplifted,
+        overturned: r.overturned,
+        peak_rotation_rad: r.peak_rotation_rad,
+        peak_angular_acceleration_rad_s2: r.peak_angular_acceleration_rad_s2,
+        impacts: r.impacts,
+        peak_inerter_force_n_per_kg: r.peak_inerter_force,
+        peak_base_shear_w: r.peak_base_shear,
+        uplift_acceleration_g: model.uplift_threshold() / G,
+        t_uni_s: t_uni(record, scale, model.uplift_threshold())?,
+    })
+}
+
+/// Solver settings of a structure.
+pub fn solver_settings(structure: &Structure) -> anyhow::Result<SolverSettings> {
+    Ok(SolverSettings::with_tolerances(structure.rtol, structure.rtol * 1e-3)?)
+}
+
 /// t_uni of the record scaled by `scale` at `threshold` (m/s²): |s·a| > T ⇔ |a| > T/s.
 fn t_uni(record: &rockfrag_records::Record, scale: f64, threshold: f64) -> anyhow::Result<f64> {
     let motion = rockfrag_ims::GroundMotion::new(&record.values, record.dt)?;
@@ -92,41 +167,18 @@ impl PerRecordStage for ResponsesStage {
     type Output = Vec<ResponseRow>;
 
     fn params(&self) -> serde_json::Value {
-        serde_json::to_value(&self.structure).unwrap_or_default()
+        // limit states do not change the responses: keep them out of the key
+        let structure = Structure { limit_states: Vec::new(), ..self.structure.clone() };
+        serde_json::to_value(&structure).unwrap_or_default()
     }
 
     fn compute(&self, record: &rockfrag_records::Record) -> anyhow::Result<Vec<ResponseRow>> {
-        let settings = SolverSettings::with_tolerances(self.structure.rtol, self.structure.rtol * 1e-3)?;
+        let settings = solver_settings(&self.structure)?;
         let mut rows = Vec::new();
         for c in &self.structure.configurations {
             let model = self.structure.model_of(c).map_err(anyhow::Error::msg)?;
             for &scale in &self.structure.scale_factors {
-                let motion = SampledMotion::new(record.values.clone(), record.dt, scale)?;
-                let sim = simulate(&model, &motion, &InitialState::at_rest(), &settings, false);
-                let r = sim.response;
-                let (status, status_detail) = status_name(&r.status);
-                rows.push(ResponseRow {
-                    structure: self.structure.name.clone(),
-                    configuration: c.name.clone(),
-                    record_id: String::new(),
-                    scale_factor: scale,
-                    model: model_kind(&model).to_owned(),
-                    alpha_rad: slenderness(&model),
-                    p_rad_s: frequency_parameter(&model),
-                    half_diagonal_m: half_diagonal(&model),
-                    sigma: c.sigma,
-                    status: status.to_owned(),
-                    status_detail,
-                    uplifted: r.uplifted,
-                    overturned: r.overturned,
-                    peak_rotation_rad: r.peak_rotation_rad,
-                    peak_angular_acceleration_rad_s2: r.peak_angular_acceleration_rad_s2,
-                    impacts: r.impacts,
-                    peak_inerter_force_n_per_kg: r.peak_inerter_force,
-                    peak_base_shear_w: r.peak_base_shear,
-                    uplift_acceleration_g: model.uplift_threshold() / G,
-                    t_uni_s: t_uni(record, scale, model.uplift_threshold())?,
-                });
+                rows.push(run_one(&self.structure, c, &model, record, scale, &settings)?);
             }
         }
         Ok(rows)

@@ -173,8 +173,10 @@ pub fn mean_annual_frequency(hazard: &HazardCurve, fragility: impl Fn(f64) -> f6
 ///
 /// a smooth integrand for a smooth fragility (the kinks of the curve are at
 /// segment ends), integrated by composite Simpson with an even number
-/// `n = 2⌈Δu/(2h_max)⌉ >= 2` of equal panels per segment. Flat segments
-/// (`s_i = 0`) contribute nothing.
+/// `n = 2⌈Δu/(2h_i)⌉ >= 2` of equal panels per segment,
+/// `h_i = h_max/max(1, |s_i|)` so that both the fragility and the weight
+/// `e^{s_i u}` are resolved (Simpson's relative error on the weight alone
+/// is ~`(s_i h)⁴/180`). Flat segments (`s_i = 0`) contribute nothing.
 ///
 /// **Ends of the curve.** Exceedances beyond `im_max` (frequency
 /// `λ(im_max)`) are added with probability `P(LS | im_max)`: exact for a
@@ -225,9 +227,12 @@ fn integrate(hazard: &HazardCurve, fragility: &dyn Fn(f64) -> f64, h_max: f64) -
         }
         let (u0, u1) = (x0.ln(), x1.ln());
         let du = u1 - u0;
-        let half_panels = (du / (2.0 * h_max)).ceil().max(1.0);
-        // du <= ~1420 (the ln-range of f64) and h_max >= MIN_LN_IM_STEP, so
-        // the count is finite and fits in usize.
+        // Panels resolve both the fragility (width <= h_max) and the
+        // exponential weight e^{s u} (|s|·width <= h_max).
+        let h_seg = h_max / s.abs().max(1.0);
+        let half_panels = (du / (2.0 * h_seg)).ceil().max(1.0);
+        // du <= ~1420 (the ln-range of f64), h_max >= MIN_LN_IM_STEP and
+        // |s| is finite, so the count is finite (the cast saturates at worst).
         let n = 2 * (half_panels as usize);
         let h = du / n as f64;
         let g = |j: usize, x: f64| fragility(x) * (-s) * l0 * (s * j as f64 * h).exp();

@@ -71,7 +71,8 @@
 //!
 //! on a hazard curve interpolated piecewise log-log linearly,
 //! `λ(im) = λ_i·(im/im_i)^{s_i}` on `[im_i, im_{i+1}]`, integrated per
-//! segment by composite Simpson in `u = ln im` (panels `<= 10⁻³` by default),
+//! segment by composite Simpson in `u = ln im` (panels `<= 10⁻³/max(1, |s_i|)`
+//! by default, `s_i` the segment's log-log slope),
 //! with the exceedances beyond the last level counted at the fragility of
 //! that level (see [`mean_annual_frequency_parts`]). For a power-law hazard
 //! `λ(im) = k₀·im^{−k}` (exactly log-log linear) and a lognormal fragility
@@ -84,8 +85,10 @@
 //! `g·tanα`, Fig 3.18) for rocking demands and `p·PGV/(g·tanα)` for
 //! overturning, `g` = [`STANDARD_GRAVITY`].
 //!
-//! **Φ** is `½·erfc(−x/√2)` with the `erfc` of `statrs` (Boost.Math
-//! minimax approximations), accurate to ~1e-15 relative in both tails.
+//! **Φ** ([`standard_normal_cdf`]) is evaluated by Marsaglia's (2004)
+//! series for `|x| < 2.5` and by Laplace's continued fraction for the Mills
+//! ratio beyond (modified Lentz), ~3e-16 absolute and `<= 5e-14` relative
+//! in the lower tail.
 //!
 //! ## References
 //!
@@ -98,6 +101,8 @@
 //! * Miano, A., Jalayer, F., Ebrahimian, H. & Prota, A. (2018). Cloud to
 //!   IDA: Efficient fragility assessment with limited scaling. *Earthquake
 //!   Eng. Struct. Dyn.* 47(5), 1124–1147.
+//! * Marsaglia, G. (2004). Evaluating the normal distribution. *J. Stat.
+//!   Softw.* 11(4), 1–11.
 //! * Dimitrakopoulos, E. G. & Paraskeva, T. S. (2015). Dimensionless
 //!   fragility curves for rocking response to near-fault excitations.
 //!   *Earthquake Eng. Struct. Dyn.* 44(12), 2015–2033 (dimensionless IMs).

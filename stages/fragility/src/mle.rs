@@ -40,12 +40,14 @@ impl TryFrom<RawMleSettings> for MleSettings {
 }
 
 impl Default for MleSettings {
-    /// 200 BFGS iterations, gradient tolerance `1e-9` per observation,
+    /// 200 BFGS iterations, gradient tolerance `1e-6` per observation
+    /// (parameter error `≲ 1e-5`, far below any sampling error; BFGS on a
+    /// cost evaluated to `1e-16` cannot reliably go below `~1e-8`),
     /// `max_beta = 100`.
     fn default() -> Self {
         Self {
             max_iterations: 200,
-            gradient_tolerance: 1e-9,
+            gradient_tolerance: 1e-6,
             max_beta: 100.0,
         }
     }
@@ -212,7 +214,10 @@ pub fn fit_lognormal(
     outcomes: &[u8],
     settings: &MleSettings,
 ) -> Result<FragilityFit, FragilityError> {
-    Ok(fit_lognormal_mle(&FragilityData::new(im, outcomes)?, settings))
+    Ok(fit_lognormal_mle(
+        &FragilityData::new(im, outcomes)?,
+        settings,
+    ))
 }
 
 /// Screens the data for degeneracy (one class, separation), then maximises
@@ -278,7 +283,9 @@ pub fn fit_lognormal_mle(data: &FragilityData, settings: &MleSettings) -> Fragil
         let lb = log_likelihood(data, b[0], b[1]);
         la.is_finite() && (!lb.is_finite() || la > lb)
     };
-    if !(grad_norm(&best) <= settings.gradient_tolerance) && !hit_max_iter {
+    let gn = grad_norm(&best);
+    let unconverged = gn.is_nan() || gn > settings.gradient_tolerance;
+    if unconverged && !hit_max_iter {
         if let Some((p, iters, reason)) = run_nelder_mead(&problem, &best, settings) {
             iterations += iters;
             if better(&p, &best) {
@@ -290,7 +297,10 @@ pub fn fit_lognormal_mle(data: &FragilityData, settings: &MleSettings) -> Fragil
 
     let beta = best[1].exp();
     if beta > settings.max_beta {
-        return FragilityFit::degenerate(DegenerateReason::UnboundedDispersion { beta }, iterations);
+        return FragilityFit::degenerate(
+            DegenerateReason::UnboundedDispersion { beta },
+            iterations,
+        );
     }
     let gn = grad_norm(&best);
     let status = if gn <= settings.gradient_tolerance {
@@ -353,7 +363,11 @@ fn termination(status: &TerminationStatus) -> Option<TerminationReason> {
     }
 }
 
-fn run_bfgs(problem: &NegLogLikelihood<'_>, start: Vec<f64>, settings: &MleSettings) -> Option<Run> {
+fn run_bfgs(
+    problem: &NegLogLikelihood<'_>,
+    start: Vec<f64>,
+    settings: &MleSettings,
+) -> Option<Run> {
     let linesearch = MoreThuenteLineSearch::new();
     let solver = BFGS::new(linesearch)
         .with_tolerance_grad(settings.gradient_tolerance)
@@ -372,7 +386,11 @@ fn run_bfgs(problem: &NegLogLikelihood<'_>, start: Vec<f64>, settings: &MleSetti
         .ok()?;
     let state = result.state();
     let best = state.get_best_param()?.clone();
-    Some((best, state.get_iter(), termination(state.get_termination_status())))
+    Some((
+        best,
+        state.get_iter(),
+        termination(state.get_termination_status()),
+    ))
 }
 
 fn run_nelder_mead(
@@ -389,5 +407,9 @@ fn run_nelder_mead(
         .ok()?;
     let state = result.state();
     let best = state.get_best_param()?.clone();
-    Some((best, state.get_iter(), termination(state.get_termination_status())))
+    Some((
+        best,
+        state.get_iter(),
+        termination(state.get_termination_status()),
+    ))
 }

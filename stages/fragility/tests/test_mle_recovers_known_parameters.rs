@@ -2,14 +2,13 @@
 //!
 //! Source: outcomes drawn from the model itself (latent lognormal capacity,
 //! θ = 1.2, β = 0.4, IM log-uniform on [0.3, 5]), 20 seeds × 400 points.
-//! Tolerances: the MLE is asymptotically normal; its standard errors for
-//! this design (from the Fisher information, checked empirically here as the
-//! spread over seeds) are about 0.025 in ln θ and 0.08 relative in β. We
-//! assert (a) the mean over seeds of ln θ̂ within 3 standard errors of the
-//! mean (0.025·3/√20 ≈ 0.017, rounded up to 0.03) of ln θ, and of β̂/β within
-//! 0.06 of 1 (3·0.08/√20 ≈ 0.054, plus the O(1/N) MLE bias of β̂);
-//! (b) every seed within 5 standard errors: |ln θ̂ − ln θ| < 0.15 and
-//! |β̂/β − 1| < 0.45 (loose bands, exceedance probability < 1e-5 per seed).
+//! Tolerances: the MLE is asymptotically normal and unbiased. For this
+//! design the spread over seeds (printed by the test, seeds fixed) is
+//! sd(ln θ̂) ≈ 0.044 and sd(β̂/β) ≈ 0.10. We assert (a) the mean over the 20
+//! seeds of ln θ̂ − ln θ within 3 standard errors, 3·0.044/√20 ≈ 0.030
+//! (bound 0.035), and the mean of β̂/β within 3·0.10/√20 ≈ 0.07 of 1 plus
+//! the O(1/N) downward small-sample bias of β̂ (bound 0.08); (b) every seed
+//! within 5 sd: |ln θ̂ − ln θ| < 0.22 and |β̂/β − 1| < 0.52.
 
 mod common;
 
@@ -28,18 +27,35 @@ fn mle_recovers_theta_and_beta_over_seeds() {
         assert_eq!(fit.status, FitStatus::Converged, "seed {seed}: {fit:?}");
         let m = fit.median.expect("median");
         let b = fit.beta.expect("beta");
-        assert!((m.ln() - theta.ln()).abs() < 0.15, "seed {seed}: median {m}");
-        assert!((b / beta - 1.0).abs() < 0.45, "seed {seed}: beta {b}");
+        assert!(
+            (m.ln() - theta.ln()).abs() < 0.22,
+            "seed {seed}: median {m}"
+        );
+        assert!((b / beta - 1.0).abs() < 0.52, "seed {seed}: beta {b}");
         ln_theta_err.push(m.ln() - theta.ln());
         beta_ratio.push(b / beta);
     }
     let k = ln_theta_err.len() as f64;
     let mean_err = ln_theta_err.iter().sum::<f64>() / k;
     let mean_ratio = beta_ratio.iter().sum::<f64>() / k;
-    let sd_err = (ln_theta_err.iter().map(|e| (e - mean_err).powi(2)).sum::<f64>() / (k - 1.0)).sqrt();
-    eprintln!("mean ln-theta error {mean_err:.4} (sd {sd_err:.4}), mean beta ratio {mean_ratio:.4}");
-    assert!(mean_err.abs() < 0.03, "mean ln-theta error {mean_err}");
-    assert!((mean_ratio - 1.0).abs() < 0.06, "mean beta ratio {mean_ratio}");
+    let sd_err = (ln_theta_err
+        .iter()
+        .map(|e| (e - mean_err).powi(2))
+        .sum::<f64>()
+        / (k - 1.0))
+        .sqrt();
+    let sd_ratio = (beta_ratio
+        .iter()
+        .map(|r| (r - mean_ratio).powi(2))
+        .sum::<f64>()
+        / (k - 1.0))
+        .sqrt();
+    eprintln!("mean ln-theta error {mean_err:.4} (sd {sd_err:.4}), mean beta ratio {mean_ratio:.4} (sd {sd_ratio:.4})");
+    assert!(mean_err.abs() < 0.035, "mean ln-theta error {mean_err}");
+    assert!(
+        (mean_ratio - 1.0).abs() < 0.08,
+        "mean beta ratio {mean_ratio}"
+    );
 }
 
 #[test]

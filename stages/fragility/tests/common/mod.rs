@@ -53,3 +53,33 @@ pub fn synthetic_outcomes(
     }
     (im, y)
 }
+
+use rockfrag_fragility::CloudPoint;
+
+/// A synthetic cloud of `n` records: IM log-uniform on `[0.05, 2]`,
+/// `ln DCR = ln a + b ln IM + β ε` with `ln a = 1.0`, `b = 1.1`, `β = 0.5`
+/// (roughly the 3-storey drift cloud of thesis Table 7.12, IM = Sa(T1) in g).
+/// Record indices are `100 + i`, so they differ from positions.
+pub fn synthetic_cloud(seed: u64, n: usize) -> Vec<CloudPoint> {
+    let mut rng = SplitMix64::new(seed);
+    (0..n)
+        .map(|i| {
+            let im = (0.05f64.ln() + (2.0f64.ln() - 0.05f64.ln()) * rng.uniform()).exp();
+            let dcr = (1.0 + 1.1 * im.ln() + 0.5 * rng.normal()).exp();
+            CloudPoint {
+                record: 100 + i,
+                im,
+                dcr,
+            }
+        })
+        .collect()
+}
+
+/// Lognormal moment fit written independently of the crate: median =
+/// exp(mean ln), β = sample sd of ln (N − 1).
+pub fn lognormal_moments(values: &[f64]) -> (f64, f64) {
+    let n = values.len() as f64;
+    let m = values.iter().map(|v| v.ln()).sum::<f64>() / n;
+    let v = values.iter().map(|x| (x.ln() - m).powi(2)).sum::<f64>() / (n - 1.0);
+    (m.exp(), v.sqrt())
+}

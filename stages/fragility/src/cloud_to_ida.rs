@@ -1,0 +1,343 @@
+//! The Cloud-to-IDA procedure (Miano et al. 2018; thesis §7.9.3): rerun the
+//! selected records at `1/DCR_i`, interpolate the IDA segments in log-log to
+//! `DCR = 1`, refine by secant reruns, fit a lognormal to `IM(DCR=1)`.
+
+use serde::{Deserialize, Serialize};
+
+use crate::cloud_fit::{validate_points, CloudFit, CloudPoint};
+use crate::error::FragilityError;
+use crate::lognormal::fit_sample;
+use crate::selection::{select, BoxHalfWidths};
+use crate::settings::CloudToIdaSettings;
+
+/// What a rerun of a record at a scale factor produced.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum RerunOutcome {
+    /// The analysis completed with this critical DCR (must be finite, `> 0`).
+    Dcr(f64),
+    /// The structure collapsed / overturned (DCR unbounded).
+    Collapse,
+    /// The analysis did not converge; the message says why.
+    NotConverged(String),
+}
+
+/// The structural analysis that Cloud-to-IDA drives: run record `record`
+/// (a [`CloudPoint::record`]) scaled by `scale` and return its critical DCR.
+///
+/// Implemented for every `FnMut(usize, f64) -> RerunOutcome`.
+pub trait Rerun {
+    /// Runs `record` scaled by `scale` (> 0).
+    fn dcr(&mut self, record: usize, scale: f64) -> RerunOutcome;
+}
+
+impl<F: FnMut(usize, f64) -> RerunOutcome> Rerun for F {
+    fn dcr(&mut self, record: usize, scale: f64) -> RerunOutcome {
+        self(record, scale)
+    }
+}
+
+/// One rerun: record `record` at `scale` had intensity `im` (= scale × cloud
+/// IM) and DCR `dcr`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct IdaPoint {
+    /// Record index.
+    pub record: usize,
+    /// Scale factor applied to the record.
+    pub scale: f64,
+    /// Intensity measure of the scaled record.
+    pub im: f64,
+    /// Critical DCR of the rerun.
+    pub dcr: f64,
+}
+
+/// Why a selected record contributes no `IM(DCR=1)`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
+pub enum ExclusionReason {
+    /// The rerun collapsed.
+    Collapse,
+    /// The rerun did not converge.
+    NotConverged {
+        /// The analysis' message.
+        message: String,
+    },
+    /// The rerun returned a DCR that is not finite and `> 0`.
+    InvalidDcr {
+        /// The returned value.
+        value: f64,
+    },
+    /// The IDA points cannot be interpolated (equal DCRs or equal scales).
+    DegenerateSegment,
+}
+
+/// A selected record excluded from the lognormal fit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Exclusion {
+    /// Record index.
+    pub record: usize,
+    /// Scale of the rerun that failed (or of the last rerun for
+    /// [`ExclusionReason::DegenerateSegment`]).
+    pub scale: f64,
+    /// Why.
+    pub reason: ExclusionReason,
+}
+
+/// Overall outcome of the procedure.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
+pub enum CloudToIdaStatus {
+    /// At least `min_records` selected and at least 2 estimates fitted.
+    Complete,
+    /// The widest box held fewer than `min_records` eligible records; the
+    /// fit uses those it held.
+    TooFewSelected {
+        /// Records selected.
+        selected: usize,
+        /// `min_records`.
+        required: usize,
+    },
+    /// Fewer than 2 usable `IM(DCR=1)` values: no `β` (and no median if 0).
+    TooFewEstimates {
+        /// Usable estimates.
+        usable: usize,
+    },
+}
+
+/// Everything Cloud-to-IDA produced.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CloudToIdaResult {
+    /// Median of `IM(DCR=1)`, `exp(mean ln)`; `None` with no estimate.
+    pub median: Option<f64>,
+    /// Sample standard deviation of `ln IM(DCR=1)` (`N − 1`); `None` with
+    /// fewer than 2 estimates.
+    pub beta: Option<f64>,
+    /// `(record, IM(DCR=1))` of every usable selected record, selection order.
+    pub im_at_dcr1: Vec<(usize, f64)>,
+    /// Every rerun, in call order.
+    pub points: Vec<IdaPoint>,
+    /// Selected records (record indices), in cloud-input order.
+    pub selected: Vec<usize>,
+    /// Half-widths of the final selection box.
+    pub box_half_widths: BoxHalfWidths,
+    /// Number of widening steps applied (0 = the thesis' box).
+    pub widenings: u32,
+    /// `IM(DCR=1) = (1/a)^(1/b)` of the cloud fit (the box centre).
+    pub cloud_im_at_dcr1: f64,
+    /// Selected records excluded from the fit, with reasons.
+    pub excluded: Vec<Exclusion>,
+    /// `(record, |ln DCR|)` of records whose reruns were exhausted before
+    /// `|ln DCR| < tolerance`: their estimate is the final log-log
+    /// interpolation (still used in the fit); the value is the smallest
+    /// `|ln DCR|` among their reruns.
+    pub not_within_tolerance: Vec<(usize, f64)>,
+    /// Outcome.
+    pub status: CloudToIdaStatus,
+}
+
+/// Runs Cloud-to-IDA on validated cloud points with a given cloud fit.
+///
+/// See the crate documentation for the procedure. Only selected records are
+/// passed to `rerun`, each at most `1 + max_refinements` times.
+///
+/// # Errors
+/// [`FragilityError::EmptyData`], [`FragilityError::NonPositiveIm`],
+/// [`FragilityError::NonPositiveDcr`] or [`FragilityError::DuplicateRecord`]
+/// for invalid cloud points. Failures of reruns are never errors.
+pub fn cloud_to_ida<R: Rerun + ?Sized>(
+    points: &[CloudPoint],
+    fit: &CloudFit,
+    settings: &CloudToIdaSettings,
+    rerun: &mut R,
+) -> Result<CloudToIdaResult, FragilityError> {
+    validate_points(points)?;
+    let selection = select(points, fit, settings);
+    let mut result = CloudToIdaResult {
+        median: None,
+        beta: None,
+        im_at_dcr1: Vec::new(),
+        points: Vec::new(),
+        selected: selection
+            .indices
+            .iter()
+            .map(|&i| points[i].record)
+            .collect(),
+        box_half_widths: selection.half_widths,
+        widenings: selection.widenings,
+        cloud_im_at_dcr1: fit.im_at_dcr1(),
+        excluded: Vec::new(),
+        not_within_tolerance: Vec::new(),
+        status: CloudToIdaStatus::Complete,
+    };
+    for &i in &selection.indices {
+        let p = points[i];
+        match trace_record(p, settings, rerun, &mut result.points) {
+            Trace::Estimate { im, residual } => {
+                result.im_at_dcr1.push((p.record, im));
+                if let Some(r) = residual {
+                    result.not_within_tolerance.push((p.record, r));
+                }
+            }
+            Trace::Excluded { scale, reason } => result.excluded.push(Exclusion {
+                record: p.record,
+                scale,
+                reason,
+            }),
+        }
+    }
+    let values: Vec<f64> = result.im_at_dcr1.iter().map(|&(_, v)| v).collect();
+    let (median, beta) = fit_sample(&values);
+    result.median = median;
+    result.beta = beta;
+    result.status = if values.len() < 2 {
+        CloudToIdaStatus::TooFewEstimates {
+            usable: values.len(),
+        }
+    } else if result.selected.len() < settings.min_records() {
+        CloudToIdaStatus::TooFewSelected {
+            selected: result.selected.len(),
+            required: settings.min_records(),
+        }
+    } else {
+        CloudToIdaStatus::Complete
+    };
+    Ok(result)
+}
+
+/// Fits the cloud ([`CloudFit::from_points`]) and runs [`cloud_to_ida`].
+///
+/// # Errors
+/// Those of [`CloudFit::from_points`].
+pub fn cloud_to_ida_from_cloud<R: Rerun + ?Sized>(
+    points: &[CloudPoint],
+    settings: &CloudToIdaSettings,
+    rerun: &mut R,
+) -> Result<CloudToIdaResult, FragilityError> {
+    let fit = CloudFit::from_points(points)?;
+    cloud_to_ida(points, &fit, settings, rerun)
+}
+
+enum Trace {
+    /// `residual` is `Some(min |ln DCR|)` when the tolerance was not met.
+    Estimate {
+        im: f64,
+        residual: Option<f64>,
+    },
+    Excluded {
+        scale: f64,
+        reason: ExclusionReason,
+    },
+}
+
+/// A point of one record's IDA curve in `(ln scale, ln DCR)`.
+#[derive(Clone, Copy)]
+struct Node {
+    ln_s: f64,
+    ln_d: f64,
+}
+
+fn trace_record<R: Rerun + ?Sized>(
+    p: CloudPoint,
+    s: &CloudToIdaSettings,
+    rerun: &mut R,
+    log: &mut Vec<IdaPoint>,
+) -> Trace {
+    let mut nodes = vec![Node {
+        ln_s: 0.0,
+        ln_d: p.dcr.ln(),
+    }];
+    let mut scale = 1.0 / p.dcr;
+    let mut reruns: u32 = 0;
+    loop {
+        let outcome = rerun.dcr(p.record, scale);
+        reruns += 1;
+        let dcr = match outcome {
+            RerunOutcome::Dcr(d) if d.is_finite() && d > 0.0 => d,
+            RerunOutcome::Dcr(value) => {
+                return Trace::Excluded {
+                    scale,
+                    reason: ExclusionReason::InvalidDcr { value },
+                }
+            }
+            RerunOutcome::Collapse => {
+                return Trace::Excluded {
+                    scale,
+                    reason: ExclusionReason::Collapse,
+                }
+            }
+            RerunOutcome::NotConverged(message) => {
+                return Trace::Excluded {
+                    scale,
+                    reason: ExclusionReason::NotConverged { message },
+                }
+            }
+        };
+        log.push(IdaPoint {
+            record: p.record,
+            scale,
+            im: p.im * scale,
+            dcr,
+        });
+        let ln_d = dcr.ln();
+        nodes.push(Node {
+            ln_s: scale.ln(),
+            ln_d,
+        });
+        if ln_d.abs() < s.tolerance() {
+            return Trace::Estimate {
+                im: p.im * scale,
+                residual: None,
+            };
+        }
+        let Some(ln_next) = secant(&nodes) else {
+            return Trace::Excluded {
+                scale,
+                reason: ExclusionReason::DegenerateSegment,
+            };
+        };
+        if reruns > s.max_refinements() {
+            let residual = nodes[1..]
+                .iter()
+                .map(|n| n.ln_d.abs())
+                .fold(f64::INFINITY, f64::min);
+            return Trace::Estimate {
+                im: p.im * ln_next.exp(),
+                residual: Some(residual),
+            };
+        }
+        scale = ln_next.exp();
+    }
+}
+
+/// `ln s` at which the log-log line through two IDA nodes reaches
+/// `ln DCR = 0`. The nodes are the nearest bracketing pair (largest
+/// `ln DCR < 0` and smallest `ln DCR > 0`) when one exists — interpolation —
+/// otherwise the two nodes closest to `ln DCR = 0` with distinct scales —
+/// extrapolation. `None` when the line is flat or vertical or the result is
+/// not finite.
+fn secant(nodes: &[Node]) -> Option<f64> {
+    let below = nodes
+        .iter()
+        .filter(|n| n.ln_d < 0.0)
+        .max_by(|a, b| a.ln_d.total_cmp(&b.ln_d));
+    let above = nodes
+        .iter()
+        .filter(|n| n.ln_d > 0.0)
+        .min_by(|a, b| a.ln_d.total_cmp(&b.ln_d));
+    let (a, b) = match (below, above) {
+        (Some(a), Some(b)) => (*a, *b),
+        _ => {
+            let mut sorted = nodes.to_vec();
+            sorted.sort_by(|x, y| x.ln_d.abs().total_cmp(&y.ln_d.abs()));
+            let a = *sorted.first()?;
+            let b = *sorted.iter().skip(1).find(|n| n.ln_s != a.ln_s)?;
+            (a, b)
+        }
+    };
+    let dd = b.ln_d - a.ln_d;
+    let ds = b.ln_s - a.ln_s;
+    if dd == 0.0 || ds == 0.0 {
+        return None;
+    }
+    let ln_s = a.ln_s - a.ln_d * ds / dd;
+    ln_s.is_finite().then_some(ln_s)
+}
