@@ -252,6 +252,9 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
         stages.push(run_responses(study, &inputs, &records, out, &cache, &options.progress, &mut run_state)?);
         stages.push(run_demand_models(out, &mut run_state)?);
         stages.push(run_fragilities(study, &inputs, &records, out, &cache, &mut run_state)?);
+        if let Some(hazard) = &study.hazard {
+            stages.push(run_hazard(hazard, out, &mut run_state)?);
+        }
     }
 
     write_manifest(study, out, &inputs, &records, &run_state)?;
@@ -344,6 +347,44 @@ fn run_fragilities(study: &Study, inputs: &[InputFile], records: &RecordsPlan, o
         ])
     })?;
     Ok(StageReport { name: fr::NAME, wrote, counts: ExecutionCounts { cached: 0, computed } })
+}
+
+/// The hazard stage: every fragility on the hazard curve's IM convolved with it (eq 7.50).
+fn run_hazard(hazard: &crate::study::Hazard, out: &Path, run_state: &mut RunState) -> anyhow::Result<StageReport> {
+    use crate::stages::demand_models_stage::{float_column, string_column};
+    let Some(fragilities) = run_state.stages.get(crate::stages::fragilities_stage::NAME).cloned() else {
+        bail!("the hazard stage needs the fragilities stage");
+    };
+    let state = plan::plan_aggregate("hazard", 1, serde_json::to_value(hazard)?, &[(crate::stages::fragilities_stage::NAME, &fragilities)]);
+    let mut computed = 0;
+    let wrote = write_stage(out, run_state, "hazard", state, || {
+        use rockfrag_outputs::tables::hazard_results::{hazard_results_table, HazardResultRow};
+        let curve = rockfrag_cloud::HazardCurve::new(hazard.im_levels.clone(), hazard.mafe.clone())?;
+        let t = rockfrag_outputs::read_table(&out.join("fragilities.parquet"))?;
+        let (s, c, l, m, im) = (string_column(&t, "structure")?, string_column(&t, "configuration")?, string_column(&t, "limit_state")?, string_column(&t, "method")?, string_column(&t, "im")?);
+        let (median, beta) = (float_column(&t, "median")?, float_column(&t, "beta")?);
+        let mut rows = Vec::new();
+        for i in 0..t.num_rows() {
+            if im[i] != hazard.im || !(median[i] > 0.0 && beta[i] > 0.0) {
+                continue;
+            }
+            let (theta, b) = (median[i], beta[i]);
+            let maf = rockfrag_cloud::mean_annual_frequency(&curve, |x| rockfrag_cloud::standard_normal_cdf((x / theta).ln() / b));
+            rows.push(HazardResultRow {
+                structure: s[i].clone(),
+                configuration: c[i].clone(),
+                limit_state: l[i].clone(),
+                method: m[i].clone(),
+                im: im[i].clone(),
+                median: theta,
+                beta: b,
+                mean_annual_frequency: maf,
+            });
+        }
+        computed = rows.len();
+        Ok(vec![hazard_results_table(&rows)])
+    })?;
+    Ok(StageReport { name: "hazard", wrote, counts: ExecutionCounts { cached: 0, computed } })
 }
 
 fn write_manifest(study: &Study, out: &Path, inputs: &[InputFile], records: &RecordsPlan, run_state: &RunState) -> anyhow::Result<()> {

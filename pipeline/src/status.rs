@@ -54,7 +54,8 @@ pub fn status(study: &Study, out: &Path) -> anyhow::Result<Vec<StageStatus>> {
             reasons: vec![format!("{} input file(s) new, changed or never read: {shown}", unread.len())],
         };
         let mut all = vec![first];
-        for node in GRAPH.iter().skip(1).filter(|n| !study.structures.is_empty() || ![ResponsesStage::NAME, crate::stages::demand_models_stage::NAME, crate::stages::fragilities_stage::NAME].contains(&n.name)) {
+        for node in GRAPH.iter().skip(1).filter(|n| !study.structures.is_empty() || ![ResponsesStage::NAME, crate::stages::demand_models_stage::NAME, crate::stages::fragilities_stage::NAME].contains(&n.name))
+            .filter(|n| n.name != "hazard" || study.hazard.is_some()) {
             all.push(StageStatus { name: node.name, reasons: vec!["upstream stage `records` is stale".to_owned()] });
         }
         return Ok(all);
@@ -84,6 +85,10 @@ pub fn status(study: &Study, out: &Path) -> anyhow::Result<Vec<StageStatus>> {
         use crate::stages::fragilities_stage as fr;
         let fragilities = plan::plan_aggregate(fr::NAME, fr::VERSION, crate::run::fragilities_params(study), &[(ResponsesStage::NAME, &responses), (ImsStage::NAME, &ims)]);
         all.push(StageStatus { name: fr::NAME, reasons: plan::stale_reasons(fr::NAME, &fragilities, &state, out, &outputs_of(fr::NAME)) });
+        if let Some(hazard) = &study.hazard {
+            let h = plan::plan_aggregate("hazard", 1, serde_json::to_value(hazard)?, &[(fr::NAME, &fragilities)]);
+            all.push(StageStatus { name: "hazard", reasons: plan::stale_reasons("hazard", &h, &state, out, &outputs_of("hazard")) });
+        }
     }
     Ok(all)
 }

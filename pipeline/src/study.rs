@@ -54,6 +54,58 @@ struct StudyFile {
     ims: ImsSection,
     #[serde(default)]
     structures: Vec<StructureEntry>,
+    hazard: Option<HazardEntry>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct HazardEntry {
+    file: String,
+    im: String,
+}
+
+/// A site hazard curve: mean annual frequency of exceedance (MAFE) against an IM.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Hazard {
+    /// IM name (a `fragilities.im` value, e.g. `pga_g`).
+    pub im: String,
+    /// IM levels.
+    pub im_levels: Vec<f64>,
+    /// MAFE at each level (1/yr).
+    pub mafe: Vec<f64>,
+}
+
+/// Read a hazard-curve CSV (header `im,mafe`, one level per line); errors name file and line.
+pub fn read_hazard_csv(path: &Path, im: &str) -> Result<Hazard, StudyError> {
+    let shown = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| StudyError::Io { path: shown.clone(), source })?;
+    let bad = |line: usize, message: String| StudyError::Invalid { path: shown.clone(), key: format!("line {line}"), message };
+    let mut lines = text.lines().enumerate();
+    let header = lines.next().map(|(_, l)| l.trim().to_ascii_lowercase()).unwrap_or_default();
+    if header.replace(' ', "") != "im,mafe" {
+        return Err(bad(1, format!("expected the header `im,mafe`, found `{header}`")));
+    }
+    let (mut levels, mut mafe) = (Vec::new(), Vec::new());
+    for (i, l) in lines {
+        let l = l.trim();
+        if l.is_empty() {
+            continue;
+        }
+        let parts: Vec<&str> = l.split(',').map(str::trim).collect();
+        let parse = |t: &str| t.parse::<f64>().ok().filter(|x| x.is_finite());
+        match parts.as_slice() {
+            [a, b] => match (parse(a), parse(b)) {
+                (Some(x), Some(y)) => {
+                    levels.push(x);
+                    mafe.push(y);
+                }
+                _ => return Err(bad(i + 1, format!("`{l}`: two finite numbers expected"))),
+            },
+            _ => return Err(bad(i + 1, format!("`{l}`: expected `im,mafe`"))),
+        }
+    }
+    rockfrag_cloud::HazardCurve::new(levels.clone(), mafe.clone()).map_err(|e| StudyError::Invalid { path: shown, key: "hazard curve".to_owned(), message: e.to_string() })?;
+    Ok(Hazard { im: im.to_owned(), im_levels: levels, mafe })
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -189,6 +241,8 @@ pub struct Study {
     pub spectra: SpectraParameters,
     /// Analytical structures of the responses stage (empty: no responses stage).
     pub structures: Vec<crate::stages::Structure>,
+    /// Site hazard curve for the hazard stage, if any.
+    pub hazard: Option<Hazard>,
 }
 
 /// Uplift threshold of a rigid block: ü_g = g·tanα (thesis eq 3.1).
@@ -373,6 +427,10 @@ impl Study {
                 limit_states: entry.limit_states.clone(),
             });
         }
+        let hazard = match &file.hazard {
+            Some(h) => Some(read_hazard_csv(&base.join(&h.file), &h.im)?),
+            None => None,
+        };
         Ok(Study {
             name: file.study.name.clone(),
             origin: origin.to_owned(),
@@ -383,6 +441,7 @@ impl Study {
             ims: ImsParameters { t_uni, sa },
             spectra: SpectraParameters { periods_s, damping },
             structures,
+            hazard,
         })
     }
 
@@ -404,6 +463,7 @@ impl Study {
             ims,
             spectra,
             structures: Vec::new(),
+            hazard: None,
         }
     }
 
@@ -415,6 +475,7 @@ impl Study {
             "ims": self.ims,
             "spectra": self.spectra,
             "structures": self.structures,
+            "hazard": self.hazard,
         })
     }
 }

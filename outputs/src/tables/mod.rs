@@ -1,6 +1,7 @@
 //! The analysts' tables: one module per table, each a row type and a builder.
 pub mod demand_models;
 pub mod fragilities;
+pub mod hazard_results;
 pub mod history;
 pub mod ida_points;
 pub mod intensity_measures;

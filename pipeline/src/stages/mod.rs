@@ -7,6 +7,7 @@
 //!                       │              ├──► demand_models ─► demand_models.parquet (+ ims)
 //!                       │              └──► fragilities ─► fragilities.parquet, ida_points.parquet
 //!                       │                   (MLE, cloud, cloud-to-IDA with cached reruns)
+//!                       │                        └──► hazard ─► hazard_results.parquet
 //!                       └──► records.parquet, rejected_records.parquet
 //! ```
 //! Every stage has a name, a code version (bumped when its results would change) and JSON
@@ -83,6 +84,12 @@ pub const GRAPH: &[StageNode] = &[
         version: fragilities_stage::VERSION,
         depends_on: &[ResponsesStage::NAME, ImsStage::NAME],
         outputs: &["fragilities.parquet", "ida_points.parquet"],
+    },
+    StageNode {
+        name: "hazard",
+        version: 1,
+        depends_on: &[fragilities_stage::NAME],
+        outputs: &["hazard_results.parquet"],
     },
 ];
 
