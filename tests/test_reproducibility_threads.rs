@@ -12,7 +12,7 @@ fn one_and_two_threads_give_identical_bytes() {
         assert!(o.status.success(), "{:?}", text(&o));
     }
     let reference = published(&dirs[0]);
-    assert_eq!(reference.len(), 9, "8 tables + manifest");
+    assert_eq!(reference.len(), 10, "8 tables + manifest + summary.md");
     for dir in &dirs[1..] {
         let other = published(dir);
         for ((name, a), (other_name, b)) in reference.iter().zip(&other) {

@@ -83,6 +83,10 @@ fn demand_models_fragilities_and_reruns() {
     );
     eprintln!("PT wall drift 0.75 % t_uni medians: bare {wall_bare:.3} s, sigma = 1 {wall_inerter:.3} s; thesis 0.50 -> 0.74 s");
     assert!(wall_bare < wall_inerter);
+    // the generated summary puts them beside the thesis values listed in the default study
+    let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    assert!(summary.contains(&format!("| block_r1 | clutched_s0p5 | overturning | p_pgv_over_g_tan_alpha | mle | {clutched:.4} | 1.16 |")), "{summary}");
+    assert!(summary.contains("`clutched_s0p5` raises the median"), "{summary}");
 
     // (3) reruns go through the cache: rebuilding the fragilities reruns nothing new
     let reruns = count_files(&out.join(".rockfrag/cache/reruns"));

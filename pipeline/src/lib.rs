@@ -44,4 +44,5 @@ pub mod state;
 pub mod status;
 pub mod structures;
 pub mod study;
+pub mod summary;
 pub mod sweep;

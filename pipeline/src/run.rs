@@ -255,6 +255,7 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
         if let Some(hazard) = &study.hazard {
             stages.push(run_hazard(hazard, out, &mut run_state)?);
         }
+        crate::summary::write_summary(study, out)?;
     }
 
     write_manifest(study, out, &inputs, &records, &run_state)?;

@@ -55,6 +55,29 @@ struct StudyFile {
     #[serde(default)]
     structures: Vec<StructureEntry>,
     hazard: Option<HazardEntry>,
+    #[serde(default)]
+    thesis: Vec<ThesisValue>,
+}
+
+/// A published value to print beside rockfrag's in `summary.md` (comparison only, never used
+/// in a computation).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ThesisValue {
+    /// Structure name.
+    pub structure: String,
+    /// Configuration name.
+    pub configuration: String,
+    /// Limit state (`fragilities.limit_state`).
+    pub limit_state: String,
+    /// IM (`fragilities.im`).
+    pub im: String,
+    /// Method (`fragilities.method`).
+    pub method: String,
+    /// The published median.
+    pub median: f64,
+    /// Where it is published.
+    pub source: String,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -243,6 +266,8 @@ pub struct Study {
     pub structures: Vec<crate::stages::Structure>,
     /// Site hazard curve for the hazard stage, if any.
     pub hazard: Option<Hazard>,
+    /// Published values to compare with in `summary.md`.
+    pub thesis: Vec<ThesisValue>,
 }
 
 /// Uplift threshold of a rigid block: ü_g = g·tanα (thesis eq 3.1).
@@ -442,6 +467,7 @@ impl Study {
             spectra: SpectraParameters { periods_s, damping },
             structures,
             hazard,
+            thesis: file.thesis.clone(),
         })
     }
 
@@ -464,6 +490,7 @@ impl Study {
             spectra,
             structures: Vec::new(),
             hazard: None,
+            thesis: Vec::new(),
         }
     }
 
