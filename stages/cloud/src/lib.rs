@@ -85,10 +85,10 @@
 //! `g·tanα`, Fig 3.18) for rocking demands and `p·PGV/(g·tanα)` for
 //! overturning, `g` = [`STANDARD_GRAVITY`].
 //!
-//! **Φ** ([`standard_normal_cdf`]) is evaluated by Marsaglia's (2004)
-//! series for `|x| < 2.5` and by Laplace's continued fraction for the Mills
-//! ratio beyond (modified Lentz), ~3e-16 absolute and `<= 5e-14` relative
-//! in the lower tail.
+//! **Φ** ([`standard_normal_cdf`]) is the project's one implementation,
+//! `rockfrag_fragility::normal_cdf` (an all-positive erf series for
+//! `|z| <= 1.5`, the Mills-ratio continued fraction beyond); this crate's
+//! tests check it against 40-digit values to 1e-12 absolute and relative.
 //!
 //! ## References
 //!
