@@ -16,7 +16,7 @@
 //! bracketed and located with Illinois regula falsi to `event_tol` relative precision in time.
 
 use crate::roots::{before, locate_crossing};
-use crate::solver::{EventDirection, HybridSystem, SolveStats, SolverSettings, MAX_EVENTS};
+use crate::solver::{sign, EventDirection, HybridSystem, SolveStats, SolverSettings, MAX_EVENTS};
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -153,15 +153,6 @@ pub struct DormandPrince5 {
     settings: SolverSettings,
 }
 
-fn sign(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
-}
 
 fn triggered(direction: EventDirection, reference: f64, value: f64) -> bool {
     match direction {

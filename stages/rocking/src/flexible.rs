@@ -17,6 +17,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::dopri5::{DenseStep, DormandPrince5, SegmentEnd};
+use crate::solver::sign;
 use crate::error::{in_range, positive, RockingError};
 use crate::excitation::Excitation;
 use crate::model::{InerterConfiguration, InitialState, SdofRocking, GRAVITY, OVERTURNING_ROTATION};
@@ -407,25 +408,10 @@ impl HybridSystem<4> for Phase<'_> {
         if !self.rocking && index <= 1 && value >= 0.0 {
             return -1.0;
         }
-        if value > 0.0 {
-            1.0
-        } else if value < 0.0 {
-            -1.0
-        } else {
-            0.0
-        }
+        sign(value)
     }
 }
 
-fn sign(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
-}
 
 #[derive(Default)]
 struct Peaks {

@@ -17,6 +17,7 @@
 //!   as soon as `|a_g|` exceeds the threshold again.
 
 use crate::dopri5::{DenseStep, DormandPrince5, SegmentEnd};
+use crate::solver::sign;
 use crate::excitation::Excitation;
 use crate::model::{InitialState, Model, SdofRocking, OVERTURNING_ROTATION};
 use crate::response::{EventKind, EventRecord, History, Response, Simulation};
@@ -101,15 +102,6 @@ pub fn simulate(model: &Model, excitation: &dyn Excitation, initial: &InitialSta
     }
 }
 
-fn sign(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
-}
 
 fn engaged_for(model: &dyn SdofRocking, clutched: bool, t: f64, theta: f64, velocity: f64, side: f64, excitation: &dyn Excitation) -> bool {
     if !clutched {

@@ -30,13 +30,7 @@ pub trait HybridSystem<const N: usize> {
     /// that an immediate return is still detected.
     fn initial_event_sign(&self, index: usize, value: f64) -> f64 {
         let _ = index;
-        if value > 0.0 {
-            1.0
-        } else if value < 0.0 {
-            -1.0
-        } else {
-            0.0
-        }
+        sign(value)
     }
 }
 
@@ -175,4 +169,15 @@ pub struct SolveStats {
     pub impacts: u64,
     /// Located events of any kind (uplift, impact, clutch switch, rest, overturning).
     pub events: u64,
+}
+
+/// The sign of `x` with `sign(0) = 0` (unlike `f64::signum`): the side of an event surface.
+pub(crate) fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
 }
