@@ -27,7 +27,7 @@
 //! `peak_angular_acceleration_rad_s2`, `impacts`, `peak_inerter_force_n` (**newtons per kilogram of
 //! rocking mass**, i.e. m/s²; multiply by the mass for newtons), `peak_base_shear_w` (walls, V_b/W),
 //! the solver status and statistics, and the model's p, α and uplift acceleration.
-use crate::structures::{frequency_parameter, slenderness, ModelSpec};
+use crate::structures::ModelSpec;
 use anyhow::{bail, Context};
 use rockfrag_rocking::{
     simulate, CosinePulse, Excitation, FreeVibration, Harmonic, InitialState, Model, RickerWavelet, SampledMotion, SinePulse,
@@ -144,7 +144,7 @@ impl Case {
 
     fn build(case: CaseFile, base: &Path) -> anyhow::Result<Case> {
         let model = case.model.to_model().map_err(|e| anyhow::anyhow!("[model]: {e}"))?;
-        let p = frequency_parameter(&model);
+        let p = model.frequency_parameter();
         let threshold = model.uplift_threshold();
         let e = &case.excitation;
         let omega = match (e.frequency_ratio, e.circular_frequency_rad_s) {
@@ -227,8 +227,8 @@ impl Case {
             peak_abs_acceleration_g: r.peak_abs_acceleration_g,
             status: status.to_owned(),
             status_detail,
-            p_rad_s: frequency_parameter(&self.model),
-            alpha_rad: slenderness(&self.model),
+            p_rad_s: self.model.frequency_parameter(),
+            alpha_rad: self.model.slenderness(),
             uplift_acceleration_g: self.model.uplift_threshold() / g,
             units,
             response: r,

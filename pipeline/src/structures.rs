@@ -170,36 +170,3 @@ impl ModelSpec {
         }
     }
 }
-
-/// Frequency parameter p (rad/s) of a model.
-pub fn frequency_parameter(model: &Model) -> f64 {
-    match model {
-        Model::RigidBlock(b) => b.frequency_parameter(),
-        Model::PostTensionedWall(w) => w.frequency_parameter(),
-        Model::FlexibleOscillator(f) => f.frequency_parameter(),
-        #[allow(unreachable_patterns)]
-        _ => f64::NAN,
-    }
-}
-
-/// Slenderness α (rad) of a model.
-pub fn slenderness(model: &Model) -> f64 {
-    match model {
-        Model::RigidBlock(b) => b.slenderness(),
-        Model::PostTensionedWall(w) => w.slenderness(),
-        Model::FlexibleOscillator(f) => f.slenderness(),
-        #[allow(unreachable_patterns)]
-        _ => f64::NAN,
-    }
-}
-
-/// Half-diagonal R (m) of a model.
-pub fn half_diagonal(model: &Model) -> f64 {
-    match model {
-        Model::RigidBlock(b) => b.parameters().half_diagonal,
-        Model::PostTensionedWall(w) => w.parameters().half_diagonal,
-        Model::FlexibleOscillator(f) => f.half_diagonal(),
-        #[allow(unreachable_patterns)]
-        _ => f64::NAN,
-    }
-}

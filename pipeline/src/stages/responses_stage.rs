@@ -5,7 +5,7 @@
 //! key covers the structure, its configurations, scale factors and solver settings, chained on
 //! the record's bytes. A run that does not converge is a row with its status, never an error.
 use super::PerRecordStage;
-use crate::structures::{frequency_parameter, half_diagonal, slenderness, ModelSpec};
+use crate::structures::ModelSpec;
 use rockfrag_outputs::tables::responses::ResponseRow;
 use rockfrag_rocking::{simulate, InitialState, Model, SampledMotion, SolveStatus, SolverSettings};
 use crate::study::G;
@@ -107,8 +107,6 @@ fn model_kind(model: &Model) -> &'static str {
         Model::RigidBlock(_) => "rigid_block",
         Model::PostTensionedWall(_) => "post_tensioned_wall",
         Model::FlexibleOscillator(_) => "flexible_oscillator",
-        #[allow(unreachable_patterns)]
-        _ => "other",
     }
 }
 
@@ -132,9 +130,9 @@ pub fn run_one(
         record_id: String::new(),
         scale_factor: scale,
         model: model_kind(model).to_owned(),
-        alpha_rad: slenderness(model),
-        p_rad_s: frequency_parameter(model),
-        half_diagonal_m: half_diagonal(model),
+        alpha_rad: model.slenderness(),
+        p_rad_s: model.frequency_parameter(),
+        half_diagonal_m: model.half_diagonal(),
         sigma: c.sigma,
         status: status.to_owned(),
         status_detail,

@@ -216,6 +216,26 @@ impl Model {
     /// The single-degree-of-freedom interface. For the flexible oscillator it is its rigid limit
     /// (a point-mass block, used only for parameter queries: p, α, threshold); the simulation of
     /// the flexible model never goes through it.
+    /// Bare frequency parameter p (rad/s): `√(3g/4R)` for a block (eq 3.2), `p_w` for a wall
+    /// (eq 4.4), `√(g/R₀)` for the flexible oscillator (eq 5.60).
+    pub fn frequency_parameter(&self) -> f64 {
+        self.sdof().frequency_parameter()
+    }
+
+    /// Slenderness α (rad).
+    pub fn slenderness(&self) -> f64 {
+        self.sdof().slenderness()
+    }
+
+    /// Half-diagonal R (m) (R₀ for the flexible oscillator).
+    pub fn half_diagonal(&self) -> f64 {
+        match self {
+            Model::RigidBlock(b) => b.parameters().half_diagonal,
+            Model::PostTensionedWall(w) => w.parameters().half_diagonal,
+            Model::FlexibleOscillator(o) => o.half_diagonal(),
+        }
+    }
+
     pub(crate) fn sdof(&self) -> &dyn SdofRocking {
         match self {
             Model::RigidBlock(b) => b,

@@ -345,12 +345,12 @@ impl SweepResult {
 
 /// Bare frequency parameter `p` (block, eq 3.2) or `p_w` (wall, eq 4.4), rad/s.
 pub fn frequency_parameter(model: &Model) -> f64 {
-    model.sdof().frequency_parameter()
+    model.frequency_parameter()
 }
 
 /// Slenderness α (rad).
 pub fn slenderness(model: &Model) -> f64 {
-    model.sdof().slenderness()
+    model.slenderness()
 }
 
 /// The pulse of `kind` at `point` for `model`: `ω_g = (ω_g/p)·p`, `a_g = (a_g/a_up)·a_up` with
