@@ -363,6 +363,12 @@ fn termination(status: &TerminationStatus) -> Option<TerminationReason> {
     }
 }
 
+/// The best parameters, iteration count and termination reason of a finished solver state.
+fn summary<S: State<Param = Vec<f64>>>(state: &S) -> Option<Run> {
+    let best = state.get_best_param()?.clone();
+    Some((best, state.get_iter(), termination(state.get_termination_status())))
+}
+
 fn run_bfgs(
     problem: &NegLogLikelihood<'_>,
     start: Vec<f64>,
@@ -384,13 +390,7 @@ fn run_bfgs(
         })
         .run()
         .ok()?;
-    let state = result.state();
-    let best = state.get_best_param()?.clone();
-    Some((
-        best,
-        state.get_iter(),
-        termination(state.get_termination_status()),
-    ))
+    summary(result.state())
 }
 
 fn run_nelder_mead(
@@ -405,11 +405,5 @@ fn run_nelder_mead(
         .configure(|state| state.max_iters(settings.max_iterations.saturating_mul(10)))
         .run()
         .ok()?;
-    let state = result.state();
-    let best = state.get_best_param()?.clone();
-    Some((
-        best,
-        state.get_iter(),
-        termination(state.get_termination_status()),
-    ))
+    summary(result.state())
 }
