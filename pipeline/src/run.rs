@@ -4,6 +4,7 @@ use crate::inputs::{load_inputs, InputFile};
 use crate::plan::{self, RecordsPlan, SelectedRecord};
 use crate::progress::Progress;
 use crate::stages::{execute, ExecutionCounts, ImsStage, PerRecordStage, RecordsStage, ResponsesStage, SpectraStage, Unit, GRAPH};
+use crate::stages::demand_models_stage::Run;
 use rockfrag_outputs::tables::responses::{responses_table, ResponseRow};
 use crate::state::{OutputState, RunState, StageState};
 use crate::study::Study;
@@ -250,8 +251,10 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
 
     if !study.structures.is_empty() {
         stages.push(run_responses(study, &inputs, &records, out, &cache, &options.progress, &mut run_state)?);
-        stages.push(run_demand_models(out, &mut run_state)?);
-        stages.push(run_fragilities(study, &inputs, &records, out, &cache, &mut run_state)?);
+        // both statistics stages read the same joined runs: load them at most once
+        let mut runs = None;
+        stages.push(run_demand_models(out, &mut run_state, &mut runs)?);
+        stages.push(run_fragilities(study, &inputs, &records, out, &cache, &mut run_state, &mut runs)?);
         if let Some(hazard) = &study.hazard {
             stages.push(run_hazard(hazard, out, &mut run_state)?);
         }
@@ -299,8 +302,19 @@ fn run_responses(
     Ok(StageReport { name: ResponsesStage::NAME, wrote, counts })
 }
 
-/// The demand-models stage: reads `responses` and `intensity_measures` back from `out`.
-fn run_demand_models(out: &Path, run_state: &mut RunState) -> anyhow::Result<StageReport> {
+/// The analytical runs joined with their IMs, read back from `out`'s `responses` and
+/// `intensity_measures` tables on first use.
+fn joined_runs<'a>(out: &Path, runs: &'a mut Option<Vec<Run>>) -> anyhow::Result<&'a [Run]> {
+    if runs.is_none() {
+        let responses = rockfrag_outputs::read_table(&out.join("responses.parquet"))?;
+        let ims = rockfrag_outputs::read_table(&out.join("intensity_measures.parquet"))?;
+        *runs = Some(crate::stages::demand_models_stage::runs(&responses, &ims)?);
+    }
+    Ok(runs.as_deref().unwrap_or_default())
+}
+
+/// The demand-models stage.
+fn run_demand_models(out: &Path, run_state: &mut RunState, runs: &mut Option<Vec<Run>>) -> anyhow::Result<StageReport> {
     use crate::stages::demand_models_stage as dm;
     let (Some(responses), Some(ims)) = (run_state.stages.get(ResponsesStage::NAME).cloned(), run_state.stages.get(ImsStage::NAME).cloned()) else {
         bail!("the demand_models stage needs the responses and ims stages");
@@ -308,9 +322,7 @@ fn run_demand_models(out: &Path, run_state: &mut RunState) -> anyhow::Result<Sta
     let state = plan::plan_aggregate(dm::NAME, dm::VERSION, serde_json::json!({}), &[(ResponsesStage::NAME, &responses), (ImsStage::NAME, &ims)]);
     let mut computed = 0;
     let wrote = write_stage(out, run_state, dm::NAME, state, || {
-        let responses = rockfrag_outputs::read_table(&out.join("responses.parquet"))?;
-        let ims = rockfrag_outputs::read_table(&out.join("intensity_measures.parquet"))?;
-        let rows = dm::demand_models(&dm::runs(&responses, &ims)?);
+        let rows = dm::demand_models(joined_runs(out, runs)?);
         computed = rows.len();
         Ok(vec![rockfrag_outputs::tables::demand_models::demand_models_table(&rows)])
     })?;
@@ -327,7 +339,15 @@ pub fn fragilities_params(study: &Study) -> serde_json::Value {
 }
 
 /// The fragilities stage: overturning MLE, cloud and cloud-to-IDA (with cached reruns).
-fn run_fragilities(study: &Study, inputs: &[InputFile], records: &RecordsPlan, out: &Path, cache: &Cache, run_state: &mut RunState) -> anyhow::Result<StageReport> {
+fn run_fragilities(
+    study: &Study,
+    inputs: &[InputFile],
+    records: &RecordsPlan,
+    out: &Path,
+    cache: &Cache,
+    run_state: &mut RunState,
+    runs: &mut Option<Vec<Run>>,
+) -> anyhow::Result<StageReport> {
     use crate::stages::fragilities_stage as fr;
     let (Some(responses), Some(ims)) = (run_state.stages.get(ResponsesStage::NAME).cloned(), run_state.stages.get(ImsStage::NAME).cloned()) else {
         bail!("the fragilities stage needs the responses and ims stages");
@@ -335,11 +355,9 @@ fn run_fragilities(study: &Study, inputs: &[InputFile], records: &RecordsPlan, o
     let state = plan::plan_aggregate(fr::NAME, fr::VERSION, fragilities_params(study), &[(ResponsesStage::NAME, &responses), (ImsStage::NAME, &ims)]);
     let mut computed = 0;
     let wrote = write_stage(out, run_state, fr::NAME, state, || {
-        let responses = rockfrag_outputs::read_table(&out.join("responses.parquet"))?;
-        let ims = rockfrag_outputs::read_table(&out.join("intensity_measures.parquet"))?;
-        let runs = crate::stages::demand_models_stage::runs(&responses, &ims)?;
-        let mut rows = fr::overturning(&runs);
-        let (limit_rows, ida) = fr::limit_states(&study.structures, &runs, records, inputs, cache)?;
+        let runs = joined_runs(out, runs)?;
+        let mut rows = fr::overturning(runs);
+        let (limit_rows, ida) = fr::limit_states(&study.structures, runs, records, inputs, cache)?;
         rows.extend(limit_rows);
         computed = ida.len();
         Ok(vec![
