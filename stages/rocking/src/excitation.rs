@@ -46,20 +46,6 @@ fn pulse_period(circular_frequency: f64) -> f64 {
     2.0 * std::f64::consts::PI / circular_frequency
 }
 
-macro_rules! validated_serde {
-    ($ty:ident, $raw:ident { $($field:ident),* }, $ctor:expr) => {
-        #[derive(Deserialize)]
-        struct $raw { $($field: f64),* }
-        impl TryFrom<$raw> for $ty {
-            type Error = RockingError;
-            fn try_from(raw: $raw) -> Result<Self, Self::Error> {
-                let $raw { $($field),* } = raw;
-                $ctor($($field),*)
-            }
-        }
-    };
-}
-
 /// One full cycle of a sine: `a_g(t) = a·sin(ω_g t)` for `0 <= t < 2π/ω_g`, zero afterwards
 /// (thesis §3.4–3.5, "single sine pulse" of amplitude `a_g` and circular frequency `ω_g`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -69,7 +55,7 @@ pub struct SinePulse {
     circular_frequency: f64,
     duration: f64,
 }
-validated_serde!(SinePulse, SinePulseRaw { amplitude, circular_frequency, duration }, SinePulse::new);
+validated_serde!(SinePulse, SinePulseRaw { amplitude: f64, circular_frequency: f64, duration: f64 }, SinePulse::new);
 
 impl SinePulse {
     /// Pulse of amplitude `amplitude` (m/s², any sign), circular frequency `circular_frequency`
@@ -125,7 +111,7 @@ pub struct CosinePulse {
     circular_frequency: f64,
     duration: f64,
 }
-validated_serde!(CosinePulse, CosinePulseRaw { amplitude, circular_frequency, duration }, CosinePulse::new);
+validated_serde!(CosinePulse, CosinePulseRaw { amplitude: f64, circular_frequency: f64, duration: f64 }, CosinePulse::new);
 
 impl CosinePulse {
     /// See [`SinePulse::new`]; same arguments and validation.
@@ -182,7 +168,7 @@ pub struct RickerWavelet {
     center_time: f64,
     duration: f64,
 }
-validated_serde!(RickerWavelet, RickerRaw { amplitude, circular_frequency, center_time, duration }, RickerWavelet::new);
+validated_serde!(RickerWavelet, RickerRaw { amplitude: f64, circular_frequency: f64, center_time: f64, duration: f64 }, RickerWavelet::new);
 
 impl RickerWavelet {
     /// Wavelet of peak `amplitude` (m/s²) at `center_time` (s, >= 0), dominant circular frequency
@@ -240,7 +226,7 @@ pub struct Harmonic {
     phase: f64,
     duration: f64,
 }
-validated_serde!(Harmonic, HarmonicRaw { amplitude, circular_frequency, phase, duration }, Harmonic::new);
+validated_serde!(Harmonic, HarmonicRaw { amplitude: f64, circular_frequency: f64, phase: f64, duration: f64 }, Harmonic::new);
 
 impl Harmonic {
     /// Amplitude (m/s²), circular frequency (rad/s, > 0), phase φ (rad), duration (s, > 0).
@@ -279,7 +265,7 @@ impl Excitation for Harmonic {
 pub struct FreeVibration {
     duration: f64,
 }
-validated_serde!(FreeVibration, FreeVibrationRaw { duration }, FreeVibration::new);
+validated_serde!(FreeVibration, FreeVibrationRaw { duration: f64 }, FreeVibration::new);
 
 impl FreeVibration {
     /// Free vibration lasting `duration` (s, > 0).

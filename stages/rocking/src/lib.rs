@@ -129,6 +129,22 @@
 //! * J. R. Dormand & P. J. Prince (1980); E. Hairer, S. P. Nørsett & G. Wanner, *Solving ODEs I*.
 #![deny(missing_docs)]
 
+/// `#[serde(try_from = "Raw")]` support for a validated type: a plain `Raw` struct with the same
+/// fields and a `TryFrom<Raw>` that calls the validating constructor with them, in order.
+macro_rules! validated_serde {
+    ($ty:ident, $raw:ident { $($field:ident: $t:ty),* }, $ctor:expr) => {
+        #[derive(serde::Deserialize)]
+        struct $raw { $($field: $t),* }
+        impl TryFrom<$raw> for $ty {
+            type Error = crate::error::RockingError;
+            fn try_from(raw: $raw) -> Result<Self, Self::Error> {
+                let $raw { $($field),* } = raw;
+                $ctor($($field),*)
+            }
+        }
+    };
+}
+
 pub mod block;
 pub mod dopri5;
 mod error;

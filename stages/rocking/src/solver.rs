@@ -63,21 +63,7 @@ pub struct SolverSettings {
     event_tol: f64,
 }
 
-#[derive(Deserialize)]
-struct SolverSettingsRaw {
-    rtol: f64,
-    atol: f64,
-    max_step: f64,
-    max_steps: u64,
-    event_tol: f64,
-}
-
-impl TryFrom<SolverSettingsRaw> for SolverSettings {
-    type Error = RockingError;
-    fn try_from(r: SolverSettingsRaw) -> Result<Self, Self::Error> {
-        SolverSettings::new(r.rtol, r.atol, r.max_step, r.max_steps, r.event_tol)
-    }
-}
+validated_serde!(SolverSettings, SolverSettingsRaw { rtol: f64, atol: f64, max_step: f64, max_steps: u64, event_tol: f64 }, SolverSettings::new);
 
 impl Default for SolverSettings {
     /// `rtol = 1e-9`, `atol = 1e-12`, `max_step = 0.05 s`, `max_steps = 2 000 000`, `event_tol = 1e-15`.

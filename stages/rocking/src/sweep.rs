@@ -91,18 +91,7 @@ pub struct SweepPoint {
     amplitude_ratio: f64,
 }
 
-#[derive(Deserialize)]
-struct SweepPointRaw {
-    frequency_ratio: f64,
-    amplitude_ratio: f64,
-}
-
-impl TryFrom<SweepPointRaw> for SweepPoint {
-    type Error = RockingError;
-    fn try_from(r: SweepPointRaw) -> Result<Self, Self::Error> {
-        SweepPoint::new(r.frequency_ratio, r.amplitude_ratio)
-    }
-}
+validated_serde!(SweepPoint, SweepPointRaw { frequency_ratio: f64, amplitude_ratio: f64 }, SweepPoint::new);
 
 impl SweepPoint {
     /// A validated point: both ratios finite and > 0.
@@ -132,18 +121,7 @@ pub struct SweepGrid {
     amplitude_ratios: Vec<f64>,
 }
 
-#[derive(Deserialize)]
-struct SweepGridRaw {
-    frequency_ratios: Vec<f64>,
-    amplitude_ratios: Vec<f64>,
-}
-
-impl TryFrom<SweepGridRaw> for SweepGrid {
-    type Error = RockingError;
-    fn try_from(r: SweepGridRaw) -> Result<Self, Self::Error> {
-        SweepGrid::new(r.frequency_ratios, r.amplitude_ratios)
-    }
-}
+validated_serde!(SweepGrid, SweepGridRaw { frequency_ratios: Vec<f64>, amplitude_ratios: Vec<f64> }, SweepGrid::new);
 
 fn validate_axis(name: &'static str, values: &[f64]) -> Result<(), RockingError> {
     if values.is_empty() {
@@ -253,18 +231,7 @@ pub struct SweepSettings {
     free_time_periods: f64,
 }
 
-#[derive(Deserialize)]
-struct SweepSettingsRaw {
-    solver: SolverSettings,
-    free_time_periods: f64,
-}
-
-impl TryFrom<SweepSettingsRaw> for SweepSettings {
-    type Error = RockingError;
-    fn try_from(r: SweepSettingsRaw) -> Result<Self, Self::Error> {
-        SweepSettings::new(r.solver, r.free_time_periods)
-    }
-}
+validated_serde!(SweepSettings, SweepSettingsRaw { solver: SolverSettings, free_time_periods: f64 }, SweepSettings::new);
 
 impl Default for SweepSettings {
     /// Default [`SolverSettings`] and [`DEFAULT_FREE_TIME_PERIODS`].
