@@ -53,11 +53,6 @@ pub struct RunReport {
     pub stages: Vec<StageReport>,
 }
 
-fn display_reason(err: &rockfrag_records::RecordError, file_name: &str) -> String {
-    let text = err.to_string();
-    let shown = err.path().display().to_string();
-    text.strip_prefix(&shown).map(|rest| format!("{file_name}{rest}")).unwrap_or(text)
-}
 
 /// Write the stage's tables unless its key and outputs are already current; then record the
 /// new state (key last).
@@ -177,7 +172,7 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
             rejected_rows.push(RejectedRow {
                 file: input.file.file_name.clone(),
                 line: e.line().map(|l| l as i64),
-                reason: display_reason(e, &input.file.file_name),
+                reason: format!("{}: {}", input.file.file_name, e.reason()),
             });
         }
     }

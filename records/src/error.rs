@@ -191,6 +191,14 @@ pub enum RecordError {
 }
 
 impl RecordError {
+    /// The message without the leading `path: ` (every message starts with the path), for
+    /// callers that name the file themselves, e.g. `line 4: DT must be > 0, found 0`.
+    pub fn reason(&self) -> String {
+        let text = self.to_string();
+        let prefix = format!("{}: ", self.path().display());
+        text.strip_prefix(&prefix).map(str::to_owned).unwrap_or(text)
+    }
+
     /// The file the error is about.
     pub fn path(&self) -> &std::path::Path {
         match self {
