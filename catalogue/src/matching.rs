@@ -92,6 +92,17 @@ impl Catalogue {
     /// Tie a record to a catalogue row: by the RSN in its file name, else by the header's station
     /// and year (which must select exactly one row).
     pub fn match_record(&self, rsn_from_name: Option<u32>, header: Option<&Header>) -> MatchOutcome {
+        if rsn_from_name.is_some() {
+            return self.match_station(rsn_from_name, None, None);
+        }
+        let Some(header) = header else {
+            return MatchOutcome::Unmatched("no RSN in the file name and no header".to_owned());
+        };
+        self.match_station(None, header.station.as_deref(), header.date.as_deref())
+    }
+
+    /// [`Catalogue::match_record`] from the two header fields it uses (station, date as written).
+    pub fn match_station(&self, rsn_from_name: Option<u32>, station: Option<&str>, date: Option<&str>) -> MatchOutcome {
         if let Some(rsn) = rsn_from_name {
             return if self.get(rsn).is_some() {
                 MatchOutcome::ByFileName(rsn)
@@ -99,13 +110,10 @@ impl Catalogue {
                 MatchOutcome::NotCatalogued(rsn)
             };
         }
-        let Some(header) = header else {
-            return MatchOutcome::Unmatched("no RSN in the file name and no header".to_owned());
-        };
-        let Some(station) = header.station.as_deref() else {
+        let Some(station) = station else {
             return MatchOutcome::Unmatched("no RSN in the file name and no station in the header".to_owned());
         };
-        let year = header.date.as_deref().and_then(year_of);
+        let year = date.and_then(year_of);
         let station = normalise(station);
         let candidates: Vec<&CatalogueEntry> = self
             .entries()

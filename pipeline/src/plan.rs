@@ -63,19 +63,7 @@ pub fn plan_records(study: &Study, catalogue: &Catalogue, inputs: &[InputFile], 
             input_status.push("excluded");
             continue;
         }
-        let header = rockfrag_records::Header {
-            dialect: rockfrag_records::Dialect::Other,
-            title: String::new(),
-            line2: String::new(),
-            event: summary.event.clone(),
-            date: summary.date.clone(),
-            station: summary.station.clone(),
-            component: summary.component.clone(),
-            line3: String::new(),
-            npts: summary.npts as usize,
-            dt: summary.dt_s,
-        };
-        let matched = catalogue.match_record(input.file.rsn_from_name, Some(&header));
+        let matched = catalogue.match_station(input.file.rsn_from_name, summary.station.as_deref(), summary.date.as_deref());
         let in_set = matched.rsn().and_then(|r| catalogue.get(r)).map(|e| e.in_thesis_set);
         let orientation = orientation_of(summary.component.as_deref(), &input.file.record_id);
         if study.selection.accepts(matched.rsn(), in_set, orientation) {

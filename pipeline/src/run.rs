@@ -53,7 +53,6 @@ pub struct RunReport {
     pub stages: Vec<StageReport>,
 }
 
-
 /// Write the stage's tables unless its key and outputs are already current; then record the
 /// new state (key last).
 fn write_stage(out: &Path, run_state: &mut RunState, name: &str, mut state: StageState, tables: impl FnOnce() -> anyhow::Result<Vec<Table>>) -> anyhow::Result<bool> {
