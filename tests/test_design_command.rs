@@ -13,9 +13,10 @@
 //! * the wall as designed (provided bars ≥ required) reaches at least M_d (inequality);
 //! * a bad building file: non-zero exit naming the file and the field, nothing written.
 //!
-//! The written archetype as it is, against M_d, is printed: for the 3-storey building it is
-//! +6.2 % (M_d 849 kN·m, fibre 902 kN·m) because 2 Ø18 bars give 5.09e-4 m² for 4.51e-4 m²
-//! required (+13 % dissipater area, ≈ +5 % moment); see the README section on walls.
+//! The written archetype as it is, against M_d, is printed: +4.0/+6.8/+0.6/+5.4 % (3, 6, 9
+//! storeys, the 4-storey example) because the provided bars exceed the required area (6
+//! storeys: 2 Ø24 = 9.05e-4 m² for 7.69e-4 m²); with the required area +1.5/+0.3/−0.4/+4.9 %;
+//! see the README section on walls.
 mod common;
 use common::*;
 use rockfrag_design::BuildingSpec;

@@ -2,18 +2,20 @@
 //! table and report, checked against an independent recomputation.
 //!
 //! References and tolerances:
-//! * target: the EN 1998-1 §3.2.2.2 Type 1 horizontal elastic spectrum (eq 3.2–3.5, Table 3.2,
-//!   η = 1 at ξ = 5 %) written out below from the standard, with the building's a_g and ground
-//!   type, not through `rockfrag_design`; record spectra: `rockfrag_ims::response_spectrum`
-//!   (5 %, Sa / 9.80665) on periods built here as 0.02·250^(j/99); the relative MSE of the
-//!   chosen set's mean spectrum over 0.1 ≤ T ≤ 2.5 s then matches the reported
-//!   `selection_mse` within 1e-9 relative (same spectra, only summation order and period
-//!   rounding differ);
+//! * target (thesis §7.5): the 2 %-damped EN 1998-1 §3.2.2.2 Type 1 displacement spectrum
+//!   S_De = S_e (T/2π)² (eq 3.2–3.5, 3.7, Table 3.2) written out below from the standard, with the
+//!   building's a_g (PGA·g) and ground type and η = (0.07/(0.02 + 0.02))^½ of thesis eq 7.12 (the
+//!   building's damping correction), not through `rockfrag_design`; record spectra:
+//!   `rockfrag_ims::response_spectrum` (2 %, S_d in m) on periods built here as 0.02·250^(j/99);
+//!   the relative MSE of the chosen set's mean spectrum over 0.1 ≤ T ≤ 2.5 s then matches the
+//!   reported `selection_mse` within 1e-9 relative (same spectra, only summation order and
+//!   period rounding differ); the reported lower bound does not exceed it and the gap is their
+//!   difference;
 //! * local optimality (second method: brute force over the neighbourhood of the search):
 //!   swapping any chosen record for any unchosen one does not lower the MSE by more than the
 //!   search's own acceptance threshold, relative 1e-12, loosened here to 1e-9 for round-off.
-//!   k = 3 is searched exhaustively (C(n, 3) ≤ the exhaustive limit), k = 7 by greedy + swap, so
-//!   both searches are covered;
+//!   k = 3 is searched exhaustively (C(n, 3) ≤ the exhaustive limit), k = 7 by the multi-start
+//!   swap search, so both searches are covered;
 //! * `--select-records 0` and more records than candidates: non-zero exit, a message naming
 //!   the option, nothing written.
 mod common;
@@ -33,18 +35,19 @@ fn type1_shape(ground: &str) -> (f64, f64, f64, f64) {
     }
 }
 
-/// EN 1998-1 eq 3.2–3.5 with η = 1 (ξ = 5 %), in units of a_g's unit (here g).
-fn ec8_type1(t: f64, ag: f64, ground: &str) -> f64 {
+/// EN 1998-1 eq 3.2–3.5 and 3.7 with damping correction η: S_De in a_g's length unit.
+fn ec8_type1_displacement(t: f64, ag: f64, ground: &str, eta: f64) -> f64 {
     let (s, tb, tc, td) = type1_shape(ground);
-    if t <= tb {
-        ag * s * (1.0 + t / tb * (2.5 - 1.0))
+    let se = if t <= tb {
+        ag * s * (1.0 + t / tb * (2.5 * eta - 1.0))
     } else if t <= tc {
-        ag * s * 2.5
+        ag * s * eta * 2.5
     } else if t <= td {
-        ag * s * 2.5 * tc / t
+        ag * s * eta * 2.5 * tc / t
     } else {
-        ag * s * 2.5 * tc * td / (t * t)
-    }
+        ag * s * eta * 2.5 * tc * td / (t * t)
+    };
+    se * (t / (2.0 * std::f64::consts::PI)).powi(2)
 }
 
 fn mse(mean: &[f64], target: &[f64], periods: &[f64]) -> f64 {
@@ -83,6 +86,9 @@ fn run_selection(k: usize) -> (Vec<String>, Vec<bool>, f64, String) {
     let selected = bools(&t, "selected");
     let reported = floats(&t, "selection_mse");
     assert!(reported.iter().all(|&m| m == reported[0]));
+    let (bound, gap) = (floats(&t, "lower_bound_mse")[0], floats(&t, "optimality_gap_mse")[0]);
+    assert!(bound >= 0.0 && bound <= reported[0] && gap == reported[0] - bound, "bound {bound}, gap {gap}");
+    assert_eq!(floats(&t, "damping")[0], 0.02);
     assert_eq!(floats(&t, "period_min")[0], 0.1);
     assert_eq!(floats(&t, "period_max")[0], 2.5);
     assert_eq!(floats(&t, "tolerance")[0], 0.01);
@@ -95,9 +101,11 @@ fn selection_matches_an_independent_recomputation_and_is_locally_optimal() {
     let spec = rockfrag_design::BuildingSpec::thesis(3).unwrap();
     assert_eq!(spec.site.spectrum_type, rockfrag_design::SpectrumType::Type1);
     let ground = format!("{:?}", spec.site.ground_type);
-    let ag = spec.site.peak_ground_acceleration_g;
+    assert_eq!(spec.site.damping_correction, rockfrag_design::DampingCorrection::ThesisEq712);
+    let ag = spec.site.peak_ground_acceleration_g * spec.loads.g_m_s2;
+    let eta = (0.07f64 / (0.02 + 0.02)).sqrt();
     let periods: Vec<f64> = (0..100).map(|j| 0.02 * 250f64.powf(j as f64 / 99.0)).collect();
-    let target: Vec<f64> = periods.iter().map(|&t| ec8_type1(t, ag, &ground)).collect();
+    let target: Vec<f64> = periods.iter().map(|&t| ec8_type1_displacement(t, ag, &ground, eta)).collect();
 
     let runs = [3usize, 7].map(run_selection);
     let ids = &runs[0].0;
@@ -111,14 +119,14 @@ fn selection_matches_an_independent_recomputation_and_is_locally_optimal() {
         .filter(|i| i.file.quantity == rockfrag_records::Quantity::Acceleration)
         .map(|i| (i.file.record_id.as_str(), i))
         .collect();
-    let settings = rockfrag_ims::SpectrumSettings::new(periods.clone(), 0.05).unwrap();
+    let settings = rockfrag_ims::SpectrumSettings::new(periods.clone(), 0.02).unwrap();
     let spectra: Vec<Vec<f64>> = ids
         .iter()
         .map(|id| {
             let r = by_id[id.as_str()].record().unwrap();
             assert!(r.header.component.as_deref().map_or(true, |c| !c.to_ascii_uppercase().contains("UP")), "{id} is vertical");
             let m = rockfrag_ims::GroundMotion::new(&r.values, r.dt).unwrap();
-            rockfrag_ims::response_spectrum(&m, &settings).sa.iter().map(|a| a / 9.80665).collect()
+            rockfrag_ims::response_spectrum(&m, &settings).sd
         })
         .collect();
 

@@ -24,6 +24,23 @@ fn manifest_thesis_horizontal_acceleration() -> usize {
         .count()
 }
 
+/// Thesis-set horizontal acceleration files of the manifest whose RSN is in `rsns`.
+fn manifest_rows_with_rsn(rsns: &[u32]) -> usize {
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../catalogue/data/shipped_records_manifest.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |n: &str| header.iter().position(|h| *h == n).unwrap();
+    let (rsn, orientation, quantity, thesis) = (col("rsn"), col("orientation"), col("quantity"), col("in_thesis_set"));
+    lines
+        .filter(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            let from_end = |i: usize| f[f.len() - (header.len() - i)];
+            // `rsn` (column 2) precedes every quoted field
+            rsns.iter().any(|r| f[rsn] == r.to_string()) && from_end(orientation) == "H" && from_end(quantity) == "acceleration_g" && from_end(thesis) == "yes"
+        })
+        .count()
+}
+
 #[test]
 fn default_run_writes_all_tables_with_units_and_reruns_for_free() {
     let tmp = tempfile::tempdir().unwrap();
@@ -33,7 +50,7 @@ fn default_run_writes_all_tables_with_units_and_reruns_for_free() {
     assert!(o.status.success(), "run failed: {stdout}\n{stderr}");
 
     let expected = manifest_thesis_horizontal_acceleration();
-    assert!(expected > 90, "the shipped set holds ~99 thesis horizontal components, got {expected}");
+    assert!(expected > 120, "the shipped set holds 128 thesis horizontal components, got {expected}");
     let records = table(&out, "records");
     assert_eq!(records.num_rows(), expected);
     assert!(strings(&records, "orientation").iter().all(|o| o == "H"));
@@ -64,7 +81,19 @@ fn default_run_writes_all_tables_with_units_and_reruns_for_free() {
     let inputs = manifest["inputs"].as_array().unwrap();
     assert_eq!(inputs.iter().filter(|i| i["status"] == "used").count(), expected);
     assert!(inputs.iter().all(|i| i["sha256"].as_str().unwrap().len() == 64));
-    assert_eq!(manifest["tables"].as_array().unwrap().len(), 11, "records, rejected, ims, spectra, responses, 2 wall tables, demand models, fragilities, 2 IDA tables");
+    // every table of these stages is listed (other stages of the default study add theirs)
+    let listed: Vec<&str> = manifest["tables"].as_array().unwrap().iter().map(|t| t["file"].as_str().unwrap()).collect();
+    for t in ["records", "rejected_records", "intensity_measures", "spectra", "responses", "flexible_responses", "wall_responses", "wall_storey_peaks", "demand_models", "fragilities", "ida_points", "ida_capacities"] {
+        assert!(listed.contains(&format!("{t}.parquet").as_str()), "{t} missing from {listed:?}");
+    }
+
+    // study 4: every shipped horizontal component of the Table 5.1 records (RSN 879, 1063, 184,
+    // 723; 529 is not shipped) x 3 configurations x 15 omega_n (counted from the manifest, exact)
+    let table51 = manifest_rows_with_rsn(&[879, 1063, 184, 723, 529]);
+    assert_eq!(table51, 8);
+    let flexible = table(&out, "flexible_responses");
+    assert_eq!(flexible.num_rows(), table51 * 3 * 15);
+    assert!(strings(&flexible, "status").iter().all(|s| s == "completed" || s == "overturned"));
 
     // responses: 3 + 5 + 2 configurations per record; uplift of a rigid block from rest happens
     // iff PGA > g·tanα (thesis eq 3.1) and of the PT wall iff PGA > (P0/W + 1)·g·tanα/m_ratio
@@ -101,11 +130,12 @@ fn default_run_writes_all_tables_with_units_and_reruns_for_free() {
     let o = rockfrag(&["run", "--out", out.to_str().unwrap(), "--wall-records", "0", "-q"]);
     let (stdout, _) = text(&o);
     assert!(o.status.success());
-    assert_eq!(stdout.matches("fresh (nothing to do)").count(), 7, "{stdout}");
+    // records, ims, spectra, flexible_sweeps, responses, wall_responses, wall_profiles, demand_models, fragilities
+    assert_eq!(stdout.matches("fresh (nothing to do)").count(), 9, "{stdout}");
     assert_eq!(published(&out), before);
     let o = rockfrag(&["status", "--out", out.to_str().unwrap(), "--wall-records", "0"]);
     let (stdout, _) = text(&o);
-    assert_eq!(stdout.matches(" fresh").count(), 7, "{stdout}");
+    assert_eq!(stdout.matches(" fresh").count(), 9, "{stdout}");
 }
 
 #[test]

@@ -10,7 +10,6 @@
 //! are printed beside ours in the test output); (3) the rerun count: a second run reruns nothing.
 mod common;
 use common::*;
-use std::collections::HashMap;
 
 fn bools(t: &rockfrag_outputs::Table, name: &str) -> Vec<bool> {
     match &t.column(name).unwrap().data {
@@ -70,6 +69,11 @@ fn demand_models_fragilities_and_reruns() {
         let k = (0..fr.num_rows()).find(|&k| fs[k] == st && fc[k] == cf && fl[k] == ls && fi[k] == imn && fm[k] == method);
         median[k.unwrap_or_else(|| panic!("{st} {cf} {ls} {imn} {method}"))]
     };
+    let n_records = floats(&fr, "n_records");
+    let get_n = |st: &str, cf: &str, ls: &str, imn: &str, method: &str| -> f64 {
+        let k = (0..fr.num_rows()).find(|&k| fs[k] == st && fc[k] == cf && fl[k] == ls && fi[k] == imn && fm[k] == method);
+        n_records[k.unwrap_or_else(|| panic!("{st} {cf} {ls} {imn} {method}"))]
+    };
     let (bare, single, clutched) = (
         get("block_r1", "bare", "overturning", "p_pgv_over_g_tan_alpha", "mle"),
         get("block_r1", "single_s0p5", "overturning", "p_pgv_over_g_tan_alpha", "mle"),
@@ -85,7 +89,8 @@ fn demand_models_fragilities_and_reruns() {
     assert!(wall_bare < wall_inerter);
     // the generated summary puts them beside the thesis values listed in the default study
     let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
-    assert!(summary.contains(&format!("| block_r1 | clutched_s0p5 | overturning | p_pgv_over_g_tan_alpha | mle | {clutched:.4} | 1.16 |")), "{summary}");
+    let n_clutched = get_n("block_r1", "clutched_s0p5", "overturning", "p_pgv_over_g_tan_alpha", "mle");
+    assert!(summary.contains(&format!("| block_r1 | clutched_s0p5 | overturning | p_pgv_over_g_tan_alpha | mle | {clutched:.4} | {n_clutched} | 1.16 |")), "{summary}");
     assert!(summary.contains("`clutched_s0p5` raises the median"), "{summary}");
 
     // (3) reruns go through the cache: rebuilding the fragilities reruns nothing new

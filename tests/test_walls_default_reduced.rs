@@ -150,6 +150,7 @@ fn check_exports(tmp: &std::path::Path, out: &std::path::Path) {
     }
     let fr = table(&out, "fragilities");
     let (fs, fc, fm, fmed, fb) = (strings(&fr, "structure"), strings(&fr, "configuration"), strings(&fr, "method"), floats(&fr, "median"), floats(&fr, "beta"));
+    let fi = strings(&fr, "im");
     let fl: Vec<String> = strings(&fr, "limit_state").iter().map(|l| l.replace(">=", "_ge_").replace('.', "p")).collect();
     let resp = table(&out, "responses");
     let (rs, rp, ra) = (strings(&resp, "structure"), floats(&resp, "p_rad_s"), floats(&resp, "alpha_rad"));
@@ -161,7 +162,14 @@ fn check_exports(tmp: &std::path::Path, out: &std::path::Path) {
         let parts: Vec<&str> = row[id].splitn(3, '.').collect();
         let (s, c, l) = (parts[0], parts[1], parts[2]);
         let method = if row[dtype] == "Peak Ground Velocity" { "mle" } else { "cloud_to_ida" };
-        let k = (0..fr.num_rows()).find(|&k| fs[k] == s && fc[k] == c && fm[k] == method && fl[k] == l).unwrap();
+        // a limit state may have cloud-to-IDA fragilities on several IMs (the Ch. 4 wall: t_uni
+        // and PGA); the export carries those pelicun can evaluate, by their demand type
+        let im = match row[dtype].as_str() {
+            "Peak Ground Velocity" => "p_pgv_over_g_tan_alpha",
+            "Peak Ground Acceleration" => "pga_g",
+            _ => "sa_t1_g",
+        };
+        let k = (0..fr.num_rows()).find(|&k| fs[k] == s && fc[k] == c && fm[k] == method && fl[k] == l && fi[k] == im).unwrap();
         let (theta, beta): (f64, f64) = (row[t0].parse().unwrap(), row[t1].parse().unwrap());
         let want = if method == "mle" {
             let j = (0..resp.num_rows()).find(|&j| rs[j] == s).unwrap();

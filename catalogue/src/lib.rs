@@ -4,7 +4,8 @@
 //! (2014): 243 NGA-West2 records, of which the 101 with a directivity pulse, RSN ≤ 3551 and
 //! Tp ≤ 12 s form the thesis' set (thesis Table 3.1; 202 horizontal components). This crate
 //! ships that catalogue (`data/pulse_like_records.csv`) and the real PEER files the default
-//! study needs (`data/records/*.gz`, about 55 of the 101 thesis records plus ~40 other
+//! study needs (`data/records/*.gz`: 70 of the 101 thesis records — 128 of their 202
+//! horizontal components — plus ~40 other
 //! pulse-like records; `data/shipped_records_manifest.csv` gives their provenance and SHA-1).
 //!
 //! ## Principal types

@@ -47,7 +47,7 @@ struct Shipped {
     found: Vec<Found>,
 }
 
-/// The shipped files, read once per test binary (reading all 260 takes about a second).
+/// The shipped files, read once per test binary (reading all 289 takes about a second).
 fn shipped() -> &'static Shipped {
     static SHIPPED: std::sync::OnceLock<Shipped> = std::sync::OnceLock::new();
     SHIPPED.get_or_init(read_shipped)
@@ -83,7 +83,7 @@ fn shipped_files_match_their_manifest_rsn_and_orientation() {
     // above, which are checked against the manifest's own azimuth column).
     let s = shipped();
     assert_eq!(s.found.len(), s.manifest.len(), "every manifest row has a file and vice versa");
-    assert_eq!(s.found.len(), 260);
+    assert_eq!(s.found.len(), 289);
     let mut by_header = BTreeSet::new();
     let mut accelerations = 0;
     for Found { file, record_id: id, outcome, orientation, component, is_acceleration } in &s.found {
@@ -103,7 +103,7 @@ fn shipped_files_match_their_manifest_rsn_and_orientation() {
         }
         assert_eq!(*orientation, manifest_orientation(row), "{id}: component {component:?}");
     }
-    assert_eq!(accelerations, 254);
+    assert_eq!(accelerations, 283);
     assert_eq!(by_header, OLD_DIALECT.iter().map(|s| s.to_string()).collect::<BTreeSet<_>>());
     for (file, _) in MANIFEST_ORIENTATION_ERRATA {
         let row = &s.manifest[file];

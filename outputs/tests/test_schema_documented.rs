@@ -144,6 +144,10 @@ fn tables() -> Vec<Table> {
         rockfrag_outputs::tables::demand_hazard::demand_hazard_table(&[]),
         rockfrag_outputs::tables::wall_responses::wall_responses_table(&[]),
         rockfrag_outputs::tables::wall_responses::wall_storey_peaks_table(&[]),
+        rockfrag_outputs::tables::flexible_responses::flexible_responses_table(&[]),
+        rockfrag_outputs::tables::wall_profiles::wall_selection_table(&[]),
+        rockfrag_outputs::tables::wall_profiles::wall_profile_records_table(&[]),
+        rockfrag_outputs::tables::wall_profiles::wall_profiles_table(&[]),
     ]
 }
 
@@ -153,7 +157,7 @@ fn every_table_column_type_and_unit_is_documented() {
     let readme = readme();
     let built = tables();
     let names: Vec<&str> = built.iter().map(|t| t.name.as_str()).collect();
-    assert_eq!(names, ["records", "intensity_measures", "spectra", "rejected_records", "responses", "history", "sweep", "demand_models", "fragilities", "ida_points", "ida_capacities", "hazard_results", "demand_hazard", "wall_responses", "wall_storey_peaks"]);
+    assert_eq!(names, ["records", "intensity_measures", "spectra", "rejected_records", "responses", "history", "sweep", "demand_models", "fragilities", "ida_points", "ida_capacities", "hazard_results", "demand_hazard", "wall_responses", "wall_storey_peaks", "flexible_responses", "wall_selection", "wall_profile_records", "wall_profiles"]);
     for table in &built {
         let file = format!("{}.parquet", table.name);
         let docs = documented(&readme, &file);

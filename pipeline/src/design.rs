@@ -13,8 +13,10 @@
 //!   (one row per candidate record, `selected`, the selection's relative MSE) and a "Record
 //!   selection" section in `design_report.md`. The candidates are the horizontal acceleration
 //!   components of the catalogue's thesis set among the shipped records (the membership and
-//!   orientation rules of the study's records stage, `plan.rs`); the target is the building
-//!   site's EN 1998-1 elastic spectrum at 5 % damping, in g.
+//!   orientation rules of the study's records stage, `plan.rs`); as in thesis §7.5 the records'
+//!   mean spectral displacement S_d(T, 2 %) is matched to the building site's 2 %-damped EN 1998-1
+//!   displacement spectrum S_De(T, 2 %) = S_e(T, 2 %)·(T/2π)² (η of the site's damping correction,
+//!   thesis eq 7.12 by default), in metres; the search's optimality gap is reported.
 use anyhow::{bail, Context};
 use rayon::prelude::*;
 use rockfrag_design::{BuildingSpec, ColumnValues, DesignTable, ElasticSpectrum, Selection, SelectionSettings, WallDesign};
@@ -27,8 +29,8 @@ pub const SELECTION_PERIOD_MIN: f64 = 0.02;
 pub const SELECTION_PERIOD_MAX: f64 = 5.0;
 /// Number of log-spaced periods of the selection's spectrum grid.
 pub const SELECTION_PERIOD_COUNT: usize = 100;
-/// Damping ratio ξ of the target and the record spectra (5 %).
-pub const SELECTION_DAMPING: f64 = 0.05;
+/// Damping ratio ξ of the target and the record spectra (2 %, thesis §7.5).
+pub const SELECTION_DAMPING: f64 = 0.02;
 /// Name of the selection table.
 pub const SELECTION_TABLE: &str = "design_record_selection";
 
@@ -135,8 +137,8 @@ pub struct SelectionCandidate {
     pub station: String,
     /// Component (header), empty when the header has none.
     pub component: String,
-    /// 5 %-damped pseudo-spectral acceleration S_a(T_j) on [`RecordSelection::periods`] [g].
-    pub spectrum_g: Vec<f64>,
+    /// 2 %-damped spectral displacement S_d(T_j) on [`RecordSelection::periods`] [m].
+    pub spectrum_m: Vec<f64>,
 }
 
 /// The outcome of `--select-records`.
@@ -146,8 +148,8 @@ pub struct RecordSelection {
     pub settings: SelectionSettings,
     /// Spectrum periods T_j [s].
     pub periods: Vec<f64>,
-    /// Target S_e(T_j, 5 %) [g].
-    pub target_g: Vec<f64>,
+    /// Target S_De(T_j, 2 %) [m].
+    pub target_m: Vec<f64>,
     /// Candidates, in record-id order.
     pub candidates: Vec<SelectionCandidate>,
     /// The selection (indices into `candidates`).
@@ -180,11 +182,11 @@ impl RecordSelection {
         self.selection.records.iter().filter_map(|&i| self.candidates.get(i)).collect()
     }
 
-    /// Mean spectrum of the chosen records [g].
-    pub fn mean_spectrum_g(&self) -> Vec<f64> {
+    /// Mean spectrum of the chosen records [m].
+    pub fn mean_spectrum_m(&self) -> Vec<f64> {
         let chosen = self.chosen();
         let k = chosen.len().max(1) as f64;
-        (0..self.periods.len()).map(|j| chosen.iter().map(|c| c.spectrum_g[j]).sum::<f64>() / k).collect()
+        (0..self.periods.len()).map(|j| chosen.iter().map(|c| c.spectrum_m[j]).sum::<f64>() / k).collect()
     }
 
     /// Search name for tables and the report.
@@ -192,6 +194,26 @@ impl RecordSelection {
         match self.selection.search {
             rockfrag_design::selection::SelectionSearch::Exhaustive => "exhaustive",
             rockfrag_design::selection::SelectionSearch::GreedySwap => "greedy+swap",
+            rockfrag_design::selection::SelectionSearch::MultiStartSwap => "multistart+swap",
+        }
+    }
+
+    /// How far from the best subset the answer can be, in words (for reports).
+    pub fn optimality_statement(&self) -> String {
+        let sel = &self.selection;
+        match sel.search {
+            rockfrag_design::selection::SelectionSearch::Exhaustive => "every subset evaluated: the global optimum (gap 0)".to_owned(),
+            _ => format!(
+                "best of {} local searches (greedy start + {} seeded random restarts, pairwise swaps), reached by {} of them; \
+                 the greedy start alone gives {:.5}; proven lower bound (continuous relaxation, Frank–Wolfe certificate) {:.3e}, \
+                 so the answer is at most {:.5} above the best subset's MSE",
+                sel.starts,
+                sel.starts.saturating_sub(1),
+                sel.starts_at_best,
+                sel.greedy_swap_mean_squared_error,
+                sel.lower_bound,
+                sel.optimality_gap
+            ),
         }
     }
 
@@ -199,7 +221,9 @@ impl RecordSelection {
     pub fn table(&self) -> Table {
         let n = self.candidates.len();
         let s = &self.settings;
-        let own: Vec<f64> = self.candidates.iter().map(|c| relative_mse(&c.spectrum_g, &self.target_g, &self.periods, s.period_min, s.period_max)).collect();
+        let own: Vec<f64> = self.candidates.iter().map(|c| relative_mse(&c.spectrum_m, &self.target_m, &self.periods, s.period_min, s.period_max)).collect();
+        let sel = &self.selection;
+        let per_row = |x: f64| ColumnData::F64(vec![x; n]);
         let c = &self.candidates;
         Table::new(SELECTION_TABLE)
             .with(Column::new("record_id", "", "candidate record (shipped, thesis set, horizontal acceleration component)", ColumnData::Str(c.iter().map(|c| c.record_id.clone()).collect())))
@@ -208,13 +232,19 @@ impl RecordSelection {
             .with(Column::new("station", "", "station (catalogue)", ColumnData::Str(c.iter().map(|c| c.station.clone()).collect())))
             .with(Column::new("component", "", "component (record header)", ColumnData::Str(c.iter().map(|c| c.component.clone()).collect())))
             .with(Column::new("selected", "", "chosen by the spectrum-compatible selection (thesis §7.5)", ColumnData::Bool((0..n).map(|i| self.is_selected(i)).collect())))
-            .with(Column::new("record_mse", "1", "relative MSE of this record's 5 % spectrum alone against the target over the period range", ColumnData::F64(own)))
-            .with(Column::new("selection_mse", "1", "relative MSE of the chosen records' mean spectrum against the target (same for every row)", ColumnData::F64(vec![self.selection.mean_squared_error; n])))
+            .with(Column::new("record_mse", "1", "relative MSE of this record's 2 % spectral displacement alone against the target over the period range", ColumnData::F64(own)))
+            .with(Column::new("selection_mse", "1", "relative MSE of the chosen records' mean 2 % spectral displacement against S_De(T, 2 %) (same for every row)", per_row(sel.mean_squared_error)))
+            .with(Column::new("greedy_swap_mse", "1", "MSE of the greedy start's swap-local optimum (the single-start answer)", per_row(sel.greedy_swap_mean_squared_error)))
+            .with(Column::new("lower_bound_mse", "1", "proven lower bound of the best subset's MSE (continuous relaxation; the optimum when exhaustive)", per_row(sel.lower_bound)))
+            .with(Column::new("optimality_gap_mse", "1", "selection_mse - lower_bound_mse: the answer is at most this far above the best subset's MSE", per_row(sel.optimality_gap)))
+            .with(Column::new("starts", "1", "local-search starts (greedy + seeded random restarts; 0 when exhaustive)", ColumnData::U64(vec![sel.starts as u64; n])))
+            .with(Column::new("starts_at_best", "1", "starts whose local optimum has selection_mse", ColumnData::U64(vec![sel.starts_at_best as u64; n])))
+            .with(Column::new("damping", "1", "damping ratio of the record spectra and the target", per_row(SELECTION_DAMPING)))
             .with(Column::new("tolerance", "1", "acceptance tolerance on the relative MSE", ColumnData::F64(vec![s.tolerance; n])))
             .with(Column::new("within_tolerance", "", "selection_mse <= tolerance", ColumnData::Bool(vec![self.selection.within_tolerance; n])))
             .with(Column::new("period_min", "s", "lower bound of the matching period range", ColumnData::F64(vec![s.period_min; n])))
             .with(Column::new("period_max", "s", "upper bound of the matching period range", ColumnData::F64(vec![s.period_max; n])))
-            .with(Column::new("search", "", "search used: exhaustive or greedy+swap", ColumnData::Str(vec![self.search_name().to_owned(); n])))
+            .with(Column::new("search", "", "search used: exhaustive, multistart+swap or greedy+swap", ColumnData::Str(vec![self.search_name().to_owned(); n])))
     }
 
     /// The `design_report.md` section.
@@ -224,8 +254,9 @@ impl RecordSelection {
         let mut r = String::from("\n## Record selection (thesis §7.5)\n\n");
         r.push_str(&format!(
             "{} of {} candidate records (the horizontal acceleration components of the catalogue's thesis set among the shipped records), \
-             unscaled, whose mean 5 %-damped spectrum best matches the site's EN 1998-1 elastic spectrum (ξ = 5 %) over \
-             {} ≤ T ≤ {} s ({} of {} log-spaced periods {}–{} s used). Criterion: relative MSE = (1/N) Σ_j ((S̄_a,j − S_e,j)/S_e,j)².\n\n",
+             unscaled, whose mean 2 %-damped spectral displacement best matches the site's EN 1998-1 displacement spectrum \
+             S_De(T, 2 %) = S_e(T, 2 %)·(T/2π)² over \
+             {} ≤ T ≤ {} s ({} of {} log-spaced periods {}–{} s used). Criterion: relative MSE = (1/N) Σ_j ((S̄_d,j − S_De,j)/S_De,j)².\n\n",
             s.k,
             self.candidates.len(),
             format_number(s.period_min),
@@ -236,17 +267,14 @@ impl RecordSelection {
             SELECTION_PERIOD_MAX,
         ));
         r.push_str(&format!(
-            "Relative MSE = **{:.5}** ({:.2} %), tolerance {} → **{}**. Search: {} ({} evaluations{}).\n\n",
+            "Relative MSE = **{:.5}** ({:.2} %), tolerance {} → **{}**. Search: {} ({} evaluations): {}.\n\n",
             sel.mean_squared_error,
             100.0 * sel.mean_squared_error,
             format_number(s.tolerance),
             if sel.within_tolerance { "within tolerance" } else { "NOT within tolerance" },
             self.search_name(),
             sel.evaluations,
-            match sel.search {
-                rockfrag_design::selection::SelectionSearch::Exhaustive => ", every subset: global optimum",
-                rockfrag_design::selection::SelectionSearch::GreedySwap => ", greedy forward selection then best-improvement pairwise swaps: local optimum",
-            }
+            self.optimality_statement()
         ));
         r.push_str("| record | RSN | earthquake | station | component | own relative MSE [1] |\n|---|---|---|---|---|---|\n");
         for &i in &sel.records {
@@ -258,7 +286,7 @@ impl RecordSelection {
                     c.earthquake,
                     c.station,
                     c.component,
-                    format_number(relative_mse(&c.spectrum_g, &self.target_g, &self.periods, s.period_min, s.period_max))
+                    format_number(relative_mse(&c.spectrum_m, &self.target_m, &self.periods, s.period_min, s.period_max))
                 ));
             }
         }
@@ -270,13 +298,14 @@ impl RecordSelection {
     pub fn summary_line(&self) -> String {
         let ids: Vec<&str> = self.chosen().iter().map(|c| c.record_id.as_str()).collect();
         format!(
-            "record selection: {} of {} records, relative MSE {:.5} ({} tolerance {}), {}, {}-{} s: {}",
+            "record selection: {} of {} records, relative MSE {:.5} ({} tolerance {}), {} (gap <= {:.5}), {}-{} s: {}",
             self.settings.k,
             self.candidates.len(),
             self.selection.mean_squared_error,
             if self.selection.within_tolerance { "within" } else { "NOT within" },
             self.settings.tolerance,
             self.search_name(),
+            self.selection.optimality_gap,
             self.settings.period_min,
             self.settings.period_max,
             ids.join(", ")
@@ -289,13 +318,31 @@ pub fn selection_periods() -> anyhow::Result<Vec<f64>> {
     Ok(rockfrag_ims::log_spaced_periods(SELECTION_PERIOD_MIN, SELECTION_PERIOD_MAX, SELECTION_PERIOD_COUNT)?)
 }
 
-/// Target S_e(T_j, 5 %) [g] of the building's site (EN 1998-1 §3.2.2.2; linear in a_g, so the
-/// spectrum is evaluated with a_g in g).
-pub fn target_spectrum_g(spec: &BuildingSpec, periods: &[f64]) -> anyhow::Result<Vec<f64>> {
+/// Target S_De(T_j, 2 %) [m] of the building's site (EN 1998-1 §3.2.2.2 eq 3.2–3.7, the site's
+/// damping correction — thesis eq 7.12 by default — and a_g = PGA·g with the building's g, as in
+/// the design itself).
+pub fn target_spectrum_m(spec: &BuildingSpec, periods: &[f64]) -> anyhow::Result<Vec<f64>> {
     let site = &spec.site;
-    let spectrum = ElasticSpectrum::new(site.peak_ground_acceleration_g, site.ground_type, site.spectrum_type, site.damping_correction)
+    let spectrum = ElasticSpectrum::new(site.peak_ground_acceleration_g * spec.loads.g_m_s2, site.ground_type, site.spectrum_type, site.damping_correction)
         .with_context(|| format!("{}: site spectrum", spec.name))?;
-    periods.iter().map(|&t| Ok(spectrum.acceleration(t, SELECTION_DAMPING)?)).collect()
+    periods.iter().map(|&t| Ok(spectrum.displacement(t, SELECTION_DAMPING)?)).collect()
+}
+
+/// S_d(T_j, 2 %) [m] of a record on `periods` (exact Nigam–Jennings SDOF of rockfrag-ims).
+pub fn record_spectrum_m(record: &rockfrag_records::Record, periods: &[f64]) -> anyhow::Result<Vec<f64>> {
+    let settings = rockfrag_ims::SpectrumSettings::new(periods.to_vec(), SELECTION_DAMPING)?;
+    let motion = rockfrag_ims::GroundMotion::new(&record.values, record.dt)?;
+    Ok(rockfrag_ims::response_spectrum(&motion, &settings).sd)
+}
+
+/// Select `settings.k` of `candidates` (their `spectrum_m` filled on [`selection_periods`]) for
+/// the building's target (thesis §7.5).
+pub fn select_among(spec: &BuildingSpec, settings: &SelectionSettings, candidates: Vec<SelectionCandidate>) -> anyhow::Result<RecordSelection> {
+    let periods = selection_periods()?;
+    let target_m = target_spectrum_m(spec, &periods)?;
+    let spectra: Vec<Vec<f64>> = candidates.iter().map(|c| c.spectrum_m.clone()).collect();
+    let selection = rockfrag_design::select_records(&spectra, &periods, &target_m, settings)?;
+    Ok(RecordSelection { settings: *settings, periods, target_m, candidates, selection })
 }
 
 /// The candidate records: shipped acceleration files, matched to the catalogue, kept when in
@@ -324,7 +371,7 @@ fn candidate_records() -> anyhow::Result<Vec<(SelectionCandidate, rockfrag_recor
                         earthquake: e.earthquake.clone(),
                         station: e.station.clone(),
                         component: h.component.clone().unwrap_or_default(),
-                        spectrum_g: Vec::new(),
+                        spectrum_m: Vec::new(),
                     },
                     record.clone(),
                 ))),
@@ -335,13 +382,13 @@ fn candidate_records() -> anyhow::Result<Vec<(SelectionCandidate, rockfrag_recor
     Ok(parsed.into_iter().flatten().collect())
 }
 
-/// Select `settings.k` shipped records for the building (thesis §7.5): target spectrum, 5 %
-/// spectra of every candidate (in parallel, results in record-id order), then
+/// Select `settings.k` shipped records for the building (thesis §7.5): target spectrum, 2 %
+/// displacement spectra of every candidate (in parallel, results in record-id order), then
 /// [`rockfrag_design::select_records`]. Fails before any spectrum is computed when k exceeds
 /// the number of candidates.
 pub fn select_for_building(spec: &BuildingSpec, settings: &SelectionSettings) -> anyhow::Result<RecordSelection> {
     let periods = selection_periods()?;
-    let target_g = target_spectrum_g(spec, &periods)?;
+    target_spectrum_m(spec, &periods)?;
     let records = candidate_records()?;
     if settings.k > records.len() {
         bail!(
@@ -350,19 +397,14 @@ pub fn select_for_building(spec: &BuildingSpec, settings: &SelectionSettings) ->
             records.len()
         );
     }
-    let spectrum_settings = rockfrag_ims::SpectrumSettings::new(periods.clone(), SELECTION_DAMPING)?;
     let candidates: Vec<SelectionCandidate> = records
         .into_par_iter()
         .map(|(mut c, r)| -> anyhow::Result<SelectionCandidate> {
-            let motion = rockfrag_ims::GroundMotion::new(&r.values, r.dt).with_context(|| format!("{}: ground motion", c.record_id))?;
-            let sa = rockfrag_ims::response_spectrum(&motion, &spectrum_settings).sa;
-            c.spectrum_g = sa.iter().map(|a| a / rockfrag_records::STANDARD_GRAVITY).collect();
+            c.spectrum_m = record_spectrum_m(&r, &periods).with_context(|| format!("{}: spectrum", c.record_id))?;
             Ok(c)
         })
         .collect::<anyhow::Result<_>>()?;
-    let spectra: Vec<Vec<f64>> = candidates.iter().map(|c| c.spectrum_g.clone()).collect();
-    let selection = rockfrag_design::select_records(&spectra, &periods, &target_g, settings)?;
-    Ok(RecordSelection { settings: *settings, periods, target_g, candidates, selection })
+    select_among(spec, settings, candidates)
 }
 
 /// Write the outputs into `out` (created if needed); returns the files written.
@@ -445,6 +487,19 @@ pub fn report_markdown(d: &WallDesign, tables: &[DesignTable]) -> String {
         c.iterations,
         c.k_el_change,
         c.damping_change
+    ));
+    if c.discrete_choices_frozen {
+        s.push_str("The automatic cable count and dissipater fuse length cycled between neighbouring choices; they were frozen at the larger one.\n\n");
+    }
+    s.push_str(&format!(
+        "Yield (eq 7.9): θ_y = {} rad at first dissipater yield, footing θ_f = {} rad, wall Δ_w,e = {} m at H_e ({:?}); Δ_y = {} m, μ = {}, yield roof drift {}.\n\n",
+        format_number(d.sdof.yield_rotation),
+        format_number(d.sdof.foundation_rotation),
+        format_number(d.sdof.wall_elastic_deformation),
+        d.spec.performance.wall_deformation,
+        format_number(d.sdof.yield_displacement),
+        format_number(d.sdof.ductility),
+        format_number(d.sdof.yield_roof_drift)
     ));
     s.push_str("## Checks at θ_imp with the provided reinforcement\n\n| check | value | limit | |\n|---|---|---|---|\n");
     let k = &d.checks;

@@ -115,20 +115,24 @@ enum Command {
         /// Steps to the target drift (monotonic) or per largest amplitude (push-pull).
         #[arg(long, default_value_t = 60)]
         steps: usize,
-        /// Write the curve here: .csv (header row, units row) or .parquet (units in metadata).
+        /// Write the curve here: .csv (header row, units row) or .parquet (units in metadata); or
+        /// .json: the printed summary as data (periods, per-cycle moments, shears, monotonic
+        /// moments and Jacobsen xi) with the curve.
         #[arg(long)]
         out: Option<PathBuf>,
     },
     /// Displacement-based design of a PT CLT rocking wall with inerters (thesis §7.2-7.8).
     Design {
-        /// Building file (TOML, schema of stages/design/buildings/) or @thesis-3, @thesis-6, @thesis-9.
+        /// Building file (TOML; every key documented in stages/design/buildings/README.md, also the
+        /// rustdoc of rockfrag_design::BuildingSpec) or @thesis-3, @thesis-6, @thesis-9.
         building: String,
         /// Output folder: design_<table>.parquet, design_report.md, archetype.toml.
         #[arg(long)]
         out: PathBuf,
-        /// Also select K shipped records (thesis set, horizontal components) whose mean 5 %
-        /// spectrum best matches the site's EC8 spectrum (thesis §7.5); writes
-        /// design_record_selection.parquet and a report section.
+        /// Also select K shipped records (thesis set, horizontal components) whose mean 2 %
+        /// spectral displacement best matches the site's 2 %-damped EC8 displacement spectrum
+        /// (thesis §7.5); writes design_record_selection.parquet (with the search's optimality
+        /// gap) and a report section.
         #[arg(long, value_name = "K")]
         select_records: Option<usize>,
         /// Matching period range MIN,MAX in seconds (default: the thesis' 0.1,2.5).
@@ -137,6 +141,10 @@ enum Command {
         /// Acceptance tolerance on the relative mean squared error (default: the thesis' 0.01).
         #[arg(long, value_name = "X", requires = "select_records")]
         tolerance: Option<f64>,
+        /// Seeded random restarts of the pairwise-swap search when C(n, K) is too large to
+        /// enumerate (default 1000; 0 = greedy start only).
+        #[arg(long, value_name = "R", requires = "select_records")]
+        restarts: Option<usize>,
     },
     /// Rocking spectra and overturning map of a model over the (omega_g/p, a_g/a_uplift) plane.
     Sweep {
@@ -323,13 +331,13 @@ fn real_main(cli: Cli) -> anyhow::Result<()> {
             let summary = rockfrag::pushover::run_pushover(&arch, &request)?;
             print!("{}", rockfrag::pushover::summary_text(&summary));
             if let Some(path) = &out {
-                rockfrag::pushover::write_table_file(&rockfrag::pushover::curve_table(&summary.result), path)?;
+                rockfrag::pushover::write_output(&summary, path)?;
                 println!("curve ({} steps) -> {}", summary.result.steps.len(), path.display());
             }
         }
-        Command::Design { building, out, select_records, period_range, tolerance } => {
+        Command::Design { building, out, select_records, period_range, tolerance, restarts } => {
             let selection = match select_records {
-                Some(k) => Some(rockfrag::design::selection_settings(k, period_range.as_deref(), tolerance)?),
+                Some(k) => Some(rockfrag::design::selection_settings(k, period_range.as_deref(), tolerance)?.with_restarts(restarts.unwrap_or(rockfrag_design::selection::DEFAULT_RESTARTS))),
                 None => None,
             };
             let spec = rockfrag::design::load_building(&building)?;

@@ -7,6 +7,10 @@
 //!   configuration; cloud-to-IDA curves carry their IM(DCR = 1) sample at its empirical CDF,
 //!   MLE curves their binary outcomes (Figs 3.21, 4.16, 7.35–7.36).
 //!
+//! * `profile_<wall>_{displacement,acceleration,shear,moment}.{svg,png}` — with `[wall_profiles]`:
+//!   mean peak profiles against height per configuration under the 7 spectrum-compatible
+//!   records, the DDBD design values dashed (Figs 7.11–7.13, 7.17–7.20).
+//!
 //! Files are rewritten only when their bytes change, atomically.
 use crate::stages::demand_models_stage::{cloud_point, float_column, groups, string_column, Run};
 use crate::study::Study;
@@ -103,5 +107,6 @@ pub fn write_plots(study: &Study, out: &Path, runs: &[Run]) -> anyhow::Result<us
         write_if_changed(&dir.join(format!("{stem}.png")), &plot.to_png()?)?;
         written += 2;
     }
+    written += crate::stages::wall_profiles_stage::write_plots(out, &dir)?;
     Ok(written)
 }

@@ -56,7 +56,7 @@ pub struct RunReport {
 
 /// Write the stage's tables unless its key and outputs are already current; then record the
 /// new state (key last).
-fn write_stage(out: &Path, run_state: &mut RunState, name: &str, mut state: StageState, tables: impl FnOnce() -> anyhow::Result<Vec<Table>>) -> anyhow::Result<bool> {
+pub(crate) fn write_stage(out: &Path, run_state: &mut RunState, name: &str, mut state: StageState, tables: impl FnOnce() -> anyhow::Result<Vec<Table>>) -> anyhow::Result<bool> {
     let expected: Vec<&str> = GRAPH.iter().find(|n| n.name == name).map(|n| n.outputs.to_vec()).unwrap_or_default();
     if plan::stale_reasons(name, &state, run_state, out, &expected).is_empty() {
         return Ok(false);
@@ -244,12 +244,36 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
         vec![spectra_table(&rows)]
     })?);
 
+    // thesis study 4: flexible-oscillator sweeps (before the summary, which reports them)
+    if let Some(state) = crate::stages::flexible_sweep_stage::plan(study, &records) {
+        use crate::stages::flexible_sweep_stage as fs;
+        let mut counts = ExecutionCounts::default();
+        let wrote = write_stage(out, &mut run_state, fs::NAME, state, || {
+            let (tables, c) = fs::tables(study, &inputs, &records, &cache, &options.progress)?;
+            counts = c;
+            Ok(tables)
+        })?;
+        if wrote || fs::plot_files(out).iter().any(|f| !f.is_file()) {
+            fs::write_plots(out)?;
+        }
+        stages.push(StageReport { name: fs::NAME, wrote, counts });
+    }
+
     if !study.structures.is_empty() || !study.walls.is_empty() {
         let ims_state = run_state.stages.get(ImsStage::NAME).cloned().context("the ims stage state is missing")?;
         let plan = plan::plan_statistics(study, &records, &ims_state)?;
         let ctx = StageContext { study, inputs: &inputs, records: &records, out, cache: &cache, progress: &options.progress };
         stages.push(run_responses(&ctx, &plan, &mut run_state)?);
         stages.push(run_wall_responses(&ctx, &plan, &mut run_state)?);
+        if let (Some(profiles), Some(state)) = (&study.wall_profiles, crate::stages::wall_profiles_stage::plan(study, &records)?) {
+            let mut counts = ExecutionCounts::default();
+            let wrote = write_stage(out, &mut run_state, crate::stages::wall_profiles_stage::NAME, state, || {
+                let (tables, c) = crate::stages::wall_profiles_stage::tables(study, profiles, &inputs, &records, &cache, &options.progress)?;
+                counts = c;
+                Ok(tables)
+            })?;
+            stages.push(StageReport { name: crate::stages::wall_profiles_stage::NAME, wrote, counts });
+        }
         // both statistics stages read the same joined runs: load them at most once
         let mut runs = None;
         stages.push(run_demand_models(&plan, out, &mut run_state, &mut runs)?);

@@ -170,6 +170,17 @@ impl Case {
         let p = model.frequency_parameter();
         let threshold = model.uplift_threshold();
         let e = &case.excitation;
+        let allowed: &[&str] = match e.kind.as_str() {
+            "sine_pulse" | "cosine_pulse" => &["frequency_ratio", "circular_frequency_rad_s", "amplitude_ratio", "amplitude_g", "duration_s"],
+            "ricker" => &["frequency_ratio", "circular_frequency_rad_s", "amplitude_ratio", "amplitude_g", "duration_s", "center_time_s"],
+            "harmonic" => &["frequency_ratio", "circular_frequency_rad_s", "amplitude_ratio", "amplitude_g", "duration_s", "phase_rad"],
+            "free_vibration" => &["duration_s"],
+            "record" => &["file", "scale", "duration_s"],
+            other => bail!("excitation type `{other}`: expected sine_pulse, cosine_pulse, ricker, harmonic, free_vibration or record"),
+        };
+        if let Some(key) = e.given_keys().into_iter().find(|k| !allowed.contains(k)) {
+            bail!("`excitation.{key}` does not apply to a `{}` excitation{}", e.kind, if e.kind == "record" { " (use `scale`)" } else { "" });
+        }
         let omega = match (e.frequency_ratio, e.circular_frequency_rad_s) {
             (Some(r), None) => Some(r * p),
             (None, Some(w)) => Some(w),
@@ -196,7 +207,7 @@ impl Case {
             "free_vibration" => Box::new(FreeVibration::new(need(e.duration_s, "duration_s")?)?),
             "record" => {
                 let file = e.file.as_ref().context("`excitation.file` is required for a record")?;
-                let record = rockfrag_records::read_file(&record_path(file, base))?;
+                let record = read_record(&record_path(file, base))?;
                 if record.quantity != rockfrag_records::Quantity::Acceleration {
                     bail!("{}: a record excitation needs an acceleration (.AT2) file", file.display());
                 }
@@ -265,6 +276,32 @@ impl Case {
             inerter_force_n_per_kg: h.inerter_force,
         });
         (result, history)
+    }
+}
+
+/// Reads a record file. The error's message already names the file and its cause, so it is
+/// returned flat (as one message): with its source chain kept, `{:#}` printed the cause twice.
+fn read_record(path: &Path) -> anyhow::Result<rockfrag_records::Record> {
+    rockfrag_records::read_file(path).map_err(|e| anyhow::anyhow!("{e}"))
+}
+
+impl ExcitationSpec {
+    /// The optional keys given in the `[excitation]` table.
+    fn given_keys(&self) -> Vec<&'static str> {
+        [
+            ("frequency_ratio", self.frequency_ratio.is_some()),
+            ("circular_frequency_rad_s", self.circular_frequency_rad_s.is_some()),
+            ("amplitude_ratio", self.amplitude_ratio.is_some()),
+            ("amplitude_g", self.amplitude_g.is_some()),
+            ("duration_s", self.duration_s.is_some()),
+            ("center_time_s", self.center_time_s.is_some()),
+            ("phase_rad", self.phase_rad.is_some()),
+            ("file", self.file.is_some()),
+            ("scale", self.scale.is_some()),
+        ]
+        .into_iter()
+        .filter_map(|(k, given)| given.then_some(k))
+        .collect()
     }
 }
 
@@ -443,7 +480,7 @@ impl FibreCase {
             }
         }
         let file = e.file.as_ref().context("`excitation.file` is required for a record")?;
-        let record = rockfrag_records::read_file(&record_path(file, base))?;
+        let record = read_record(&record_path(file, base))?;
         if record.quantity != rockfrag_records::Quantity::Acceleration {
             bail!("{}: a record excitation needs an acceleration (.AT2) file", file.display());
         }

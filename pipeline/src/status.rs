@@ -57,7 +57,9 @@ pub fn status(study: &Study, out: &Path) -> anyhow::Result<Vec<StageStatus>> {
         let statistics = [ResponsesStage::NAME, crate::stages::WallResponsesStage::NAME, crate::stages::demand_models_stage::NAME, crate::stages::fragilities_stage::NAME];
         let has_structures = !study.structures.is_empty() || !study.walls.is_empty();
         for node in GRAPH.iter().skip(1).filter(|n| has_structures || !statistics.contains(&n.name))
-            .filter(|n| n.name != "hazard" || study.hazard.is_some()) {
+            .filter(|n| n.name != "hazard" || study.hazard.is_some())
+            .filter(|n| n.name != crate::stages::wall_profiles_stage::NAME || study.wall_profiles.is_some())
+            .filter(|n| n.name != crate::stages::flexible_sweep_stage::NAME || !study.flexible_sweeps.is_empty()) {
             all.push(StageStatus { name: node.name, reasons: vec!["upstream stage `records` is stale".to_owned()] });
         }
         return Ok(all);
@@ -74,6 +76,10 @@ pub fn status(study: &Study, out: &Path) -> anyhow::Result<Vec<StageStatus>> {
         name: SpectraStage::NAME,
         reasons: plan::stale_reasons(SpectraStage::NAME, &spectra, &state, out, &outputs_of(SpectraStage::NAME)),
     });
+    if let Some(flexible) = crate::stages::flexible_sweep_stage::plan(study, &records) {
+        let name = crate::stages::flexible_sweep_stage::NAME;
+        all.push(StageStatus { name, reasons: plan::stale_reasons(name, &flexible, &state, out, &outputs_of(name)) });
+    }
     if !study.structures.is_empty() || !study.walls.is_empty() {
         let plan = plan::plan_statistics(study, &records, &ims)?;
         use crate::stages::{demand_models_stage as dm, fragilities_stage as fr, WallResponsesStage};
@@ -83,6 +89,10 @@ pub fn status(study: &Study, out: &Path) -> anyhow::Result<Vec<StageStatus>> {
             (dm::NAME, &plan.demand_models),
             (fr::NAME, &plan.fragilities),
         ];
+        let profiles = crate::stages::wall_profiles_stage::plan(study, &records)?;
+        if let Some(p) = &profiles {
+            planned.insert(2, (crate::stages::wall_profiles_stage::NAME, p));
+        }
         if let Some(h) = &plan.hazard {
             planned.push((crate::run::HAZARD_STAGE, h));
         }

@@ -57,10 +57,41 @@ struct StudyFile {
     #[serde(default)]
     walls: Vec<crate::walls::WallEntry>,
     hazard: Option<HazardEntry>,
+    wall_profiles: Option<crate::stages::wall_profiles_stage::WallProfilesEntry>,
+    #[serde(default)]
+    flexible_sweeps: Vec<crate::stages::flexible_sweep_stage::FlexibleSweepEntry>,
+    summary: Option<SummaryEntry>,
     #[serde(default)]
     thesis: Vec<ThesisValue>,
     #[serde(default)]
     thesis_fit: Vec<ThesisFit>,
+    #[serde(default)]
+    thesis_ratios: Vec<ThesisRatio>,
+}
+
+/// A published ratio of two fragility medians (a configuration over a reference configuration,
+/// same structure, limit state, IM and method), printed beside rockfrag's ratio in `summary.md`
+/// (comparison only). The thesis quotes some results only this way (Fig 4.16b: "nearly
+/// four-fold").
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ThesisRatio {
+    /// Structure name.
+    pub structure: String,
+    /// Configuration in the numerator.
+    pub configuration: String,
+    /// Configuration in the denominator.
+    pub reference_configuration: String,
+    /// Limit state (`fragilities.limit_state`).
+    pub limit_state: String,
+    /// IM (`fragilities.im`).
+    pub im: String,
+    /// Method (`fragilities.method`).
+    pub method: String,
+    /// The published ratio.
+    pub ratio: f64,
+    /// Where it is published.
+    pub source: String,
 }
 
 /// A published cloud fit (R², β of a demand model) to print beside rockfrag's in `summary.md`
@@ -103,6 +134,14 @@ pub struct ThesisValue {
     pub median: f64,
     /// Where it is published.
     pub source: String,
+}
+
+/// `[summary]`: `previous = "FILE"`, the `summary.md` of an earlier run (relative to the study
+/// file) whose fragility medians `summary.md` prints beside this run's ("how the medians moved").
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SummaryEntry {
+    previous: String,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -293,10 +332,18 @@ pub struct Study {
     pub walls: Vec<crate::walls::WallStructure>,
     /// Site hazard curve for the hazard stage, if any.
     pub hazard: Option<Hazard>,
+    /// The Ch. 7 profile study (`[wall_profiles]`: 7 spectrum-compatible records per wall), if any.
+    pub wall_profiles: Option<crate::stages::wall_profiles_stage::WallProfiles>,
+    /// Flexible-oscillator sweeps (`[[flexible_sweeps]]`, thesis study 4, Ch. 5 §5.5).
+    pub flexible_sweeps: Vec<crate::stages::flexible_sweep_stage::FlexibleSweep>,
+    /// Fragility medians of an earlier run (`[summary] previous`), printed beside this run's.
+    pub previous_medians: Option<crate::summary::PreviousMedians>,
     /// Published values to compare with in `summary.md`.
     pub thesis: Vec<ThesisValue>,
     /// Published cloud fits to compare with in `summary.md`.
     pub thesis_fits: Vec<ThesisFit>,
+    /// Published median ratios printed in `summary.md`.
+    pub thesis_ratios: Vec<ThesisRatio>,
 }
 
 /// Uplift threshold of a rigid block: ü_g = g·tanα (thesis eq 3.1).
@@ -479,6 +526,10 @@ impl Study {
                 if !EDPS.contains(&ls.edp.as_str()) || !(ls.capacity.is_finite() && ls.capacity > 0.0) {
                     return Err(invalid(&format!("{key}.limit_states[{j}]"), format!("edp must be one of {EDPS:?} and capacity > 0; got `{}`, {}", ls.edp, ls.capacity)));
                 }
+                const IMS: [&str; 3] = ["pga_g", "pgv_m_s", "t_uni_s"];
+                if let Some(im) = ls.im.iter().find(|im| !IMS.contains(&im.as_str())) {
+                    return Err(invalid(&format!("{key}.limit_states[{j}].im"), format!("the cloud-to-IDA IM of an analytical structure must be one of {IMS:?}; got `{im}`")));
+                }
             }
             structures.push(crate::stages::Structure {
                 name: entry.name.clone(),
@@ -501,6 +552,22 @@ impl Study {
             Some(h) => Some(read_hazard_csv(&base.join(&h.file), &h.im)?),
             None => None,
         };
+        let wall_profiles = match &file.wall_profiles {
+            Some(p) => Some(p.resolve(&walls, base).map_err(|(k, m)| invalid(&k, m))?),
+            None => None,
+        };
+        let mut flexible_sweeps = Vec::new();
+        for (i, entry) in file.flexible_sweeps.iter().enumerate() {
+            let key = format!("flexible_sweeps[{i}]");
+            if !valid_name(entry.name()) || flexible_sweeps.iter().any(|s: &crate::stages::flexible_sweep_stage::FlexibleSweep| s.name == entry.name()) {
+                return Err(invalid(&key, format!("name `{}` must be unique and use a-z, 0-9, _", entry.name())));
+            }
+            flexible_sweeps.push(entry.resolve(&key).map_err(|(k, m)| invalid(&k, m))?);
+        }
+        let previous_medians = match &file.summary {
+            Some(s) => Some(crate::summary::PreviousMedians::load(&base.join(&s.previous), &s.previous).map_err(|m| invalid("summary.previous", m))?),
+            None => None,
+        };
         Ok(Study {
             name: file.study.name.clone(),
             origin: origin.to_owned(),
@@ -513,8 +580,12 @@ impl Study {
             structures,
             walls,
             hazard,
+            wall_profiles,
+            flexible_sweeps,
+            previous_medians,
             thesis: file.thesis.clone(),
             thesis_fits: file.thesis_fit.clone(),
+            thesis_ratios: file.thesis_ratios.clone(),
         })
     }
 
@@ -538,8 +609,12 @@ impl Study {
             structures: Vec::new(),
             walls: Vec::new(),
             hazard: None,
+            wall_profiles: None,
+            flexible_sweeps: Vec::new(),
+            previous_medians: None,
             thesis: Vec::new(),
             thesis_fits: Vec::new(),
+            thesis_ratios: Vec::new(),
         }
     }
 
@@ -553,6 +628,8 @@ impl Study {
             "structures": self.structures,
             "walls": self.walls,
             "hazard": self.hazard,
+            "wall_profiles": self.wall_profiles,
+            "flexible_sweeps": self.flexible_sweeps,
         })
     }
 }

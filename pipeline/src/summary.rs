@@ -25,11 +25,26 @@ pub fn write_summary(study: &Study, out: &Path) -> anyhow::Result<()> {
     for k in 0..t.num_rows() {
         let _ = writeln!(md, "| {} | {} | {} | {} | {} | {:.4} | {:.4} | {} | {} |", s[k], c[k], l[k], im[k], m[k], median[k], beta[k], n[k], status[k]);
     }
+    // a published value is compared only with a rockfrag row of the same structure,
+    // configuration, limit state, IM *and method*; without one the table says so
+    let absent = "no rockfrag row with this method and IM";
     if !study.thesis.is_empty() {
-        let _ = writeln!(md, "\n## Beside the published values\n\n| structure | configuration | limit state | IM | method | rockfrag | published | source |\n|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(md, "\n## Beside the published values\n\nEach published value is compared only with rockfrag's fragility of the same method and IM.\n\n| structure | configuration | limit state | IM | method | rockfrag | records | published | source |\n|---|---|---|---|---|---|---|---|---|");
         for v in &study.thesis {
-            let ours = find(&v.structure, &v.configuration, &v.limit_state, &v.im, &v.method).map_or("—".to_owned(), |k| format!("{:.4}", median[k]));
-            let _ = writeln!(md, "| {} | {} | {} | {} | {} | {} | {} | {} |", v.structure, v.configuration, v.limit_state, v.im, v.method, ours, v.median, v.source);
+            let (ours, records) = find(&v.structure, &v.configuration, &v.limit_state, &v.im, &v.method).map_or((absent.to_owned(), "—".to_owned()), |k| (format!("{:.4}", median[k]), format!("{}", n[k])));
+            let _ = writeln!(md, "| {} | {} | {} | {} | {} | {ours} | {records} | {} | {} |", v.structure, v.configuration, v.limit_state, v.im, v.method, v.median, v.source);
+        }
+    }
+    if !study.thesis_ratios.is_empty() {
+        let _ = writeln!(md, "\n## Median ratios beside the published ones\n\n| structure | configuration / reference | limit state | IM | method | rockfrag | records | published | source |\n|---|---|---|---|---|---|---|---|---|");
+        for v in &study.thesis_ratios {
+            let num = find(&v.structure, &v.configuration, &v.limit_state, &v.im, &v.method);
+            let den = find(&v.structure, &v.reference_configuration, &v.limit_state, &v.im, &v.method);
+            let (ours, records) = match (num, den) {
+                (Some(a), Some(b)) => (format!("{:.4}", median[a] / median[b]), format!("{} / {}", n[a], n[b])),
+                _ => (absent.to_owned(), "—".to_owned()),
+            };
+            let _ = writeln!(md, "| {} | {} / {} | {} | {} | {} | {ours} | {records} | {} | {} |", v.structure, v.configuration, v.reference_configuration, v.limit_state, v.im, v.method, v.ratio, v.source);
         }
     }
     if !study.thesis_fits.is_empty() {
@@ -60,9 +75,86 @@ pub fn write_summary(study: &Study, out: &Path) -> anyhow::Result<()> {
             let _ = writeln!(md, "- {st}, {ls} ({i}, {me}): `{}` {verdict} the median from {:.4} to {:.4} (×{:.2}).", c[k], median[bare], median[k], median[k] / median[bare]);
         }
     }
+    if let Some(previous) = &study.previous_medians {
+        previous.section(&t, &mut md)?;
+    }
+    crate::stages::flexible_sweep_stage::summary_section(&study.flexible_sweeps, out, &mut md)?;
     let path = out.join("summary.md");
     if std::fs::read(&path).ok().as_deref() != Some(md.as_bytes()) {
         rockfrag_outputs::write_atomic(&path, md.as_bytes())?;
     }
     Ok(())
+}
+
+/// The fragility medians of an earlier run, read from its `summary.md` (`[summary] previous`
+/// of the study): the rows of its "Fragility medians" table, keyed by structure, configuration,
+/// limit state, IM and method. `summary.md` then prints them beside this run's ("how the medians
+/// moved", e.g. after records were added).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PreviousMedians {
+    /// The file as written in the study.
+    pub file: String,
+    /// `(structure, configuration, limit state, IM, method)` → (median, records).
+    pub medians: Vec<(FragilityKey, (f64, String))>,
+}
+
+/// `(structure, configuration, limit state, IM, method)` of a fragility.
+pub type FragilityKey = (String, String, String, String, String);
+
+impl PreviousMedians {
+    /// Read `path` (shown as `shown`): a `summary.md` written by `rockfrag run`. Errors name the
+    /// file and, for a malformed row, its line.
+    pub fn load(path: &Path, shown: &str) -> Result<PreviousMedians, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{shown}: cannot read: {e}"))?;
+        let mut medians = Vec::new();
+        let mut inside = false;
+        for (i, line) in text.lines().enumerate() {
+            if line.starts_with("## ") {
+                inside = line.trim() == "## Fragility medians";
+                continue;
+            }
+            let cells: Vec<&str> = line.trim().trim_matches('|').split('|').map(str::trim).collect();
+            if !inside || !line.trim_start().starts_with('|') || cells.first().is_some_and(|c| *c == "structure" || c.starts_with("---")) {
+                continue;
+            }
+            let [st, cf, ls, im, me, median, _beta, records, ..] = cells.as_slice() else {
+                return Err(format!("{shown}: line {}: expected 9 cells in a fragility-median row, found {}", i + 1, cells.len()));
+            };
+            let median: f64 = median.parse().map_err(|_| format!("{shown}: line {}: median `{median}` is not a number", i + 1))?;
+            medians.push((((*st).to_owned(), (*cf).to_owned(), (*ls).to_owned(), (*im).to_owned(), (*me).to_owned()), (median, (*records).to_owned())));
+        }
+        if medians.is_empty() {
+            return Err(format!("{shown}: no \"## Fragility medians\" table rows (is it a summary.md written by rockfrag run?)"));
+        }
+        Ok(PreviousMedians { file: shown.to_owned(), medians })
+    }
+
+    /// The "How the medians moved" section: every fragility of this run (`t`, the fragilities
+    /// table) beside the earlier run's median, with the ratio; earlier rows no longer produced
+    /// are listed too.
+    pub fn section(&self, t: &rockfrag_outputs::Table, md: &mut String) -> anyhow::Result<()> {
+        let (s, c, l, im, m) = (string_column(t, "structure")?, string_column(t, "configuration")?, string_column(t, "limit_state")?, string_column(t, "im")?, string_column(t, "method")?);
+        let (median, n) = (float_column(t, "median")?, float_column(t, "n_records")?);
+        let _ = writeln!(md, "\n## How the medians moved\n\nBeside the medians of `{}` (an earlier run; 4 decimals as printed there).\n\n| structure | configuration | limit state | IM | method | before | records before | now | records now | now / before |\n|---|---|---|---|---|---|---|---|---|---|", self.file);
+        let mut seen = vec![false; self.medians.len()];
+        for k in 0..t.num_rows() {
+            let key = (s[k].clone(), c[k].clone(), l[k].clone(), im[k].clone(), m[k].clone());
+            let before = self.medians.iter().position(|(pk, _)| *pk == key);
+            let (b, bn, ratio) = match before {
+                Some(j) => {
+                    seen[j] = true;
+                    let (v, r) = &self.medians[j].1;
+                    (format!("{v:.4}"), r.clone(), if *v > 0.0 && median[k].is_finite() { format!("{:.3}", median[k] / v) } else { "—".to_owned() })
+                }
+                None => ("—".to_owned(), "—".to_owned(), "—".to_owned()),
+            };
+            let _ = writeln!(md, "| {} | {} | {} | {} | {} | {b} | {bn} | {:.4} | {} | {ratio} |", s[k], c[k], l[k], im[k], m[k], median[k], n[k]);
+        }
+        for (j, ((st, cf, ls, i, me), (v, r))) in self.medians.iter().enumerate() {
+            if !seen[j] {
+                let _ = writeln!(md, "| {st} | {cf} | {ls} | {i} | {me} | {v:.4} | {r} | — | — | — |");
+            }
+        }
+        Ok(())
+    }
 }

@@ -62,6 +62,10 @@ pub struct WallEntry {
     scale_factors: Vec<f64>,
     #[serde(default)]
     limit_states: Vec<LimitState>,
+    /// Acceleration of a reset fused inerter terminal: `floor_acceleration` (default, spec item
+    /// 7) or `equilibrium` (0); see `rockfrag_fibre::TerminalReset`.
+    #[serde(default)]
+    terminal_reset: rockfrag_fibre::TerminalReset,
 }
 
 impl WallEntry {
@@ -94,7 +98,8 @@ impl WallEntry {
             )
             .map_err(|e| err("dt_s", e.to_string()))?,
             None => defaults,
-        };
+        }
+        .with_terminal_reset(self.terminal_reset);
         let scale_factors = if self.scale_factors.is_empty() { vec![1.0] } else { self.scale_factors.clone() };
         if let Some(bad) = scale_factors.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
             return Err(err("scale_factors", format!("must be finite and > 0, got {bad}")));
@@ -104,9 +109,11 @@ impl WallEntry {
             if !WALL_EDPS.contains(&ls.edp.as_str()) || !(ls.capacity.is_finite() && ls.capacity > 0.0) {
                 return Err(err(&format!("limit_states[{j}]"), format!("edp must be one of {WALL_EDPS:?} and capacity > 0; got `{}`, {}", ls.edp, ls.capacity)));
             }
-            let im = ls.im.get_or_insert_with(|| if ls.edp == "max_floor_acceleration_g" { "pga_g".to_owned() } else { "sa_t1_g".to_owned() });
-            if !["pga_g", "pgv_m_s", "sa_t1_g"].contains(&im.as_str()) {
-                return Err(err(&format!("limit_states[{j}].im"), format!("cloud-to-IDA needs an amplitude-proportional IM: pga_g, pgv_m_s or sa_t1_g; got `{im}`")));
+            if ls.im.is_empty() {
+                ls.im.push(if ls.edp == "max_floor_acceleration_g" { "pga_g".to_owned() } else { "sa_t1_g".to_owned() });
+            }
+            if let Some(im) = ls.im.iter().find(|im| !["pga_g", "pgv_m_s", "sa_t1_g"].contains(&im.as_str())) {
+                return Err(err(&format!("limit_states[{j}].im"), format!("a wall's cloud-to-IDA IM must be pga_g, pgv_m_s or sa_t1_g; got `{im}`")));
             }
         }
         Ok(WallStructure {

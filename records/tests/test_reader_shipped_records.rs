@@ -49,6 +49,21 @@ fn manifest() -> Vec<HashMap<String, String>> {
         .collect()
 }
 
+/// Line 2's component agrees with the manifest's `component` / `component_azimuth_deg` (see the
+/// use site for the two manifest conventions).
+fn component_agrees(line2: &str, component: &str, azimuth: &str) -> bool {
+    if line2 == component {
+        return true;
+    }
+    match azimuth.parse::<u32>() {
+        Ok(az) => line2.parse::<u32>() == Ok(az),
+        Err(_) => {
+            let last = component.rsplit('-').next().unwrap_or_default();
+            !line2.is_empty() && last.starts_with(line2) && line2.chars().all(|c| c.is_ascii_alphabetic())
+        }
+    }
+}
+
 fn read_shipped(file: &str) -> Record {
     let path = records_dir().join(format!("{file}.gz"));
     read_file(&path).unwrap_or_else(|e| panic!("{e}"))
@@ -57,8 +72,8 @@ fn read_shipped(file: &str) -> Record {
 #[test]
 fn every_shipped_file_matches_the_manifest() {
     let rows = manifest();
-    // Reference: 260 rows in the manifest, one per shipped file (6 .VT2, 254 .AT2).
-    assert_eq!(rows.len(), 260);
+    // Reference: 289 rows in the manifest, one per shipped file (6 .VT2, 283 .AT2).
+    assert_eq!(rows.len(), 289);
     let on_disk = std::fs::read_dir(records_dir())
         .expect("records dir")
         .filter(|e| {
@@ -112,11 +127,16 @@ fn every_shipped_file_matches_the_manifest() {
         };
         assert_eq!(rec.header.dialect, expected_dialect, "{file}");
 
-        // Component: the manifest's component is the one written on line 2 for every file.
-        assert_eq!(
-            rec.header.component.as_deref(),
-            Some(row["component"].as_str()),
-            "{file}: component"
+        // Component: line 2's component is the manifest's `component` (the first 260 rows), or,
+        // in the rows added in issue 10 whose `component` is the file-name code (`LDM064`,
+        // `TAB-L1`, `CHY006-W`), the azimuth written without leading zeros (`64` for azimuth
+        // `064`) or, without an azimuth, the leading letter(s) of the code's last `-` part.
+        let line2 = rec.header.component.as_deref().unwrap_or_else(|| panic!("{file}: no component"));
+        assert!(
+            component_agrees(line2, &row["component"], &row["component_azimuth_deg"]),
+            "{file}: component {line2:?} vs manifest {:?} / azimuth {:?}",
+            row["component"],
+            row["component_azimuth_deg"]
         );
         assert!(
             rec.header.event.is_some() && rec.header.date.is_some(),

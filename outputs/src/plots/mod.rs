@@ -33,8 +33,14 @@
 //! * [`FragilityPlot`] — lognormal fragility curves P = Φ(ln(IM/θ)/β) per series, with optional
 //!   empirical points at (i − ½)/n and 0/1 outcomes, linear or logarithmic IM axis (thesis Figs
 //!   3.21, 4.16, 7.35–7.36). Φ is evaluated locally ([`standard_normal_cdf`], Cody's erfc).
+//! * [`LinePlot`] — lines with markers per series over a linear or logarithmic abscissa, with an
+//!   optional reference line: response spectra such as θ_max/α against ω_n/p (thesis Fig 5.15).
 //!
-//! Both build one [`Scene`] — a list of primitives (lines, polylines, circles, polygons,
+//! * [`ProfilePlot`] — height-wise profiles of a wall (mean peak floor displacement,
+//!   acceleration, storey shear and moment per configuration, with dashed reference profiles;
+//!   thesis Figs 7.11–7.14, 7.17–7.24), linear axes.
+//!
+//! All build one [`Scene`] — a list of primitives (lines, polylines, circles, polygons,
 //! rectangles, text) tagged with their [`Role`] — rendered by two backends: SVG text (the
 //! helpers above, 3-decimal coordinates) and a PNG raster ([`PNG_SCALE`]× the 760 × 540 canvas,
 //! RGBA 8-bit, anti-aliased fills, a 5 × 7 bitmap font, encoded with the `png` crate). The two
@@ -45,13 +51,17 @@ mod cloud_plot;
 mod contour;
 mod font;
 mod fragility_plot;
+mod line_plot;
 mod normal;
 mod png;
+mod profile_plot;
 mod scene;
 mod svg;
 
 pub use cloud_plot::{CloudPlot, PowerLawFit, ScatterSeries};
 pub use contour::{BinaryMap, ContourPlot, IsoLine};
 pub use fragility_plot::{empirical_cdf, FragilityCurve, FragilityPlot};
+pub use line_plot::{LinePlot, LineSeries};
 pub use normal::{erfc, lognormal_cdf, standard_normal_cdf};
+pub use profile_plot::{ProfilePlot, ProfileSeries};
 pub use scene::{Anchor, AxisMap, Colour, MarkerShape, Primitive, Role, Scene, Shape, PNG_SCALE};

@@ -192,6 +192,10 @@ pub enum Role {
     Empirical(usize),
     /// Binary outcome (0/1) of series `k` (fragility plot).
     Outcome(usize),
+    /// Profile polyline of series `k` (profile plot).
+    Profile(usize),
+    /// Dashed reference profile `k` (profile plot, e.g. the design values).
+    Reference(usize),
     /// Legend swatch, frame or text.
     Legend,
 }
@@ -213,6 +217,8 @@ impl Role {
             Role::Curve(_) => "curve",
             Role::Empirical(_) => "empirical",
             Role::Outcome(_) => "outcome",
+            Role::Profile(_) => "profile",
+            Role::Reference(_) => "reference",
             Role::Legend => "legend",
         }
     }
@@ -220,7 +226,7 @@ impl Role {
     /// Series (or fit) index, if the role has one.
     pub fn series(&self) -> Option<usize> {
         match *self {
-            Role::Marker(k) | Role::Median(k) | Role::Band(k) | Role::Curve(k) | Role::Empirical(k) | Role::Outcome(k) => Some(k),
+            Role::Marker(k) | Role::Median(k) | Role::Band(k) | Role::Curve(k) | Role::Empirical(k) | Role::Outcome(k) | Role::Profile(k) | Role::Reference(k) => Some(k),
             _ => None,
         }
     }

@@ -4,12 +4,15 @@
 //!   IM p·PGV/(g·tanα) (thesis §3.7.3).
 //! * **Cloud** fragilities P(DCR > 1 | IM) of each study limit state (DCR = EDP/capacity) from the
 //!   power-law fit of DCR on t_uni and on PGA: median = (1/a)^(1/b), β/b.
-//! * **Cloud-to-IDA** (Miano et al. 2018, thesis §7.9.3, eq 7.54) of each limit state with PGA:
-//!   records selected around IM(DCR = 1) are *rerun* through the model at scale 1/DCR, then at
-//!   interpolated scales, every rerun cached like any other model run; a lognormal is fitted to
-//!   the IM(DCR = 1) values. The procedure interpolates IM = scale × IM(scale 1), which holds for
-//!   amplitude-proportional IMs (PGA, PGV, Sa) but not for t_uni, hence PGA (the thesis also
-//!   derives its Ch. 7 cloud-to-IDA fragilities with Sa(T1) and PGA for this reason).
+//! * **Cloud-to-IDA** (Miano et al. 2018, thesis §7.9.3, eq 7.54) of each limit state with each
+//!   of its IMs (`im = "pga_g"` or a list): records selected around IM(DCR = 1) are *rerun*
+//!   through the model at scale 1/DCR, then at interpolated scales, every rerun cached like any
+//!   other model run; a lognormal is fitted to the IM(DCR = 1) values. For an
+//!   amplitude-proportional IM (PGA, PGV, Sa(T1)) a rerun's IM is scale × IM(1). For t_uni
+//!   (thesis Fig 4.16, the Ch. 4 wall), which is not proportional to the scale, the trace is
+//!   still carried out in (ln scale, ln DCR) and every rerun's IM, and IM(DCR = 1), is the t_uni
+//!   of the scaled record above the model's own uplift acceleration (eq 4.21), computed exactly
+//!   as for the cloud; the selection box is drawn on the scale-1 cloud as for any IM.
 use super::demand_models_stage::{groups, Run};
 use super::wall_responses_stage::run_wall;
 use super::{run_one, solver_settings, LimitState, ResponsesStage, Structure, WallResponsesStage};
@@ -22,7 +25,7 @@ use crate::walls::WallStructure;
 use rockfrag_outputs::tables::wall_responses::WallResponseRow;
 use crate::stages::PerRecordStage;
 use rockfrag_cloud::{fit_power_law, CloudPoint as DemandPoint};
-use rockfrag_fragility::{cloud_to_ida, CloudFit, CloudPoint, CloudToIdaSettings, MleSettings, RerunOutcome};
+use rockfrag_fragility::{cloud_to_ida, CloudFit, CloudPoint, CloudToIdaSettings, MleSettings, RerunOutcome, RerunWithIm};
 use rockfrag_outputs::tables::fragilities::FragilityRow;
 use rockfrag_outputs::tables::ida_capacities::IdaCapacityRow;
 use rockfrag_outputs::tables::ida_points::IdaPointRow;
@@ -33,7 +36,7 @@ use std::collections::HashMap;
 /// Stage name.
 pub const NAME: &str = "fragilities";
 /// Code version.
-pub const VERSION: u32 = 2;
+pub const VERSION: u32 = 3;
 
 fn row(structure: &str, configuration: &str, limit_state: &str, im: &str, unit: &str, method: &str) -> FragilityRow {
     FragilityRow {
@@ -166,7 +169,7 @@ impl Subject<'_> {
             }
             (Subject::Wall { wall, params }, Built::Wall(model)) => {
                 let c = &wall.configurations[index];
-                let key = stage_key("wall_reruns", 1, &serde_json::json!({ "wall": params, "configuration": c }), &[&sel.unit_key, &scale_key]);
+                let key = stage_key("wall_reruns", WallResponsesStage::VERSION, &serde_json::json!({ "wall": params, "configuration": c }), &[&sel.unit_key, &scale_key]);
                 cache
                     .get_or_put("wall_reruns", &key, || {
                         let mut r = run_wall(wall, model, c, inputs[sel.input].record()?, scale)?;
@@ -263,9 +266,50 @@ fn limit_state(
         }
         rows.push(out);
     }
-    // cloud-to-IDA with an amplitude-proportional IM and real reruns
-    let im = ls.im.as_deref().unwrap_or("pga_g");
-    let unit = if im == "pgv_m_s" { "m/s" } else { "g" };
+    // cloud-to-IDA with real reruns, one fragility per IM of the limit state
+    let default_im = match subject {
+        Subject::Analytical { .. } => "pga_g",
+        Subject::Wall { .. } => "sa_t1_g",
+    };
+    for im in ls.cloud_to_ida_ims(default_im) {
+        let (r, p, k) = cloud_to_ida_of(subject, index, &built, c, group, ls, im, selected, inputs, cache)?;
+        rows.push(r);
+        ida.extend(p);
+        capacities.extend(k);
+    }
+    Ok((rows, ida, capacities))
+}
+
+/// Unit of a cloud-to-IDA IM.
+fn im_unit(im: &str) -> &'static str {
+    match im {
+        "pgv_m_s" => "m/s",
+        "t_uni_s" => "s",
+        _ => "g",
+    }
+}
+
+/// The cloud-to-IDA fragility of one limit state with IM `im`, its reruns and IM(DCR = 1)
+/// values. For `t_uni_s` (not proportional to the scale) every rerun's IM, and IM(DCR = 1), is
+/// the t_uni of the scaled record above the model's own uplift acceleration (eq 4.21 for the
+/// Ch. 4 wall), computed as for the cloud ([`RerunWithIm`]).
+#[allow(clippy::too_many_arguments)]
+fn cloud_to_ida_of(
+    subject: &Subject<'_>,
+    index: usize,
+    built: &Built,
+    c: &str,
+    group: &[&Run],
+    ls: &LimitState,
+    im: &str,
+    selected: &HashMap<&str, &SelectedRecord>,
+    inputs: &[InputFile],
+    cache: &Cache,
+) -> anyhow::Result<(FragilityRow, Vec<IdaPointRow>, Vec<IdaCapacityRow>)> {
+    let (mut ida, mut capacities) = (Vec::new(), Vec::new());
+    let name = ls.name();
+    let dcr = |r: &Run| r.edps.get(ls.edp.as_str()).copied().unwrap_or(f64::NAN) / ls.capacity;
+    let unit = im_unit(im);
     let mut out = row(subject.name(), c, &name, im, unit, "cloud_to_ida");
     let points: Vec<CloudPoint> = group
         .iter()
@@ -277,28 +321,47 @@ fn limit_state(
         Ok(f) => f,
         Err(e) => {
             out.status = format!("not fitted: {e}");
-            rows.push(out);
-            return Ok((rows, ida, capacities));
+            return Ok((out, ida, capacities));
         }
     };
-    let mut failure: Option<anyhow::Error> = None;
-    let mut rerun = |i: usize, scale: f64| -> RerunOutcome {
+    let failure: std::cell::RefCell<Option<anyhow::Error>> = std::cell::RefCell::new(None);
+    let fail = |e: anyhow::Error| -> String {
+        let message = e.to_string();
+        failure.borrow_mut().get_or_insert(e);
+        message
+    };
+    let rerun = |i: usize, scale: f64| -> RerunOutcome {
         let run = group[i];
         let result = selected
             .get(run.record_id.as_str())
             .ok_or_else(|| anyhow::anyhow!("record `{}` not selected", run.record_id))
-            .and_then(|sel| subject.rerun(index, &built, sel, &run.record_id, inputs, cache, scale));
+            .and_then(|sel| subject.rerun(index, built, sel, &run.record_id, inputs, cache, scale));
         match result {
             Ok(r) => r.outcome(ls),
-            Err(e) => {
-                let message = e.to_string();
-                failure.get_or_insert(e);
-                RerunOutcome::NotConverged(message)
-            }
+            Err(e) => RerunOutcome::NotConverged(fail(e)),
         }
     };
-    let result = cloud_to_ida(&points, &fit, &CloudToIdaSettings::default(), &mut rerun);
-    if let Some(e) = failure {
+    let settings = CloudToIdaSettings::default();
+    let result = match (im, subject, built) {
+        ("t_uni_s", Subject::Analytical { .. }, Built::Analytical(model)) => {
+            let threshold = model.uplift_threshold();
+            let scaled_t_uni = |i: usize, scale: f64| -> f64 {
+                let run = group[i];
+                let value = selected
+                    .get(run.record_id.as_str())
+                    .ok_or_else(|| anyhow::anyhow!("record `{}` not selected", run.record_id))
+                    .and_then(|sel| super::responses_stage::t_uni(inputs[sel.input].record()?, scale, threshold));
+                value.unwrap_or_else(|e| {
+                    fail(e);
+                    f64::NAN
+                })
+            };
+            cloud_to_ida(&points, &fit, &settings, &mut RerunWithIm { dcr: rerun, im: scaled_t_uni })
+        }
+        ("t_uni_s", _, _) => anyhow::bail!("cloud-to-IDA on t_uni is available for analytical structures only (`{}`)", subject.name()),
+        _ => cloud_to_ida(&points, &fit, &settings, &mut { rerun }),
+    };
+    if let Some(e) = failure.into_inner() {
         return Err(e.context(format!("cloud-to-IDA rerun of `{}` / `{c}`", subject.name())));
     }
     match result {
@@ -334,6 +397,5 @@ fn limit_state(
         }
         Err(e) => out.status = format!("not fitted: {e}"),
     }
-    rows.push(out);
-    Ok((rows, ida, capacities))
+    Ok((out, ida, capacities))
 }

@@ -4,8 +4,13 @@
 //!   record files ──► records ──► ims      ──► intensity_measures.parquet
 //!                       │    ├──► spectra  ──► spectra.parquet
 //!                       │    ├──► responses ─► responses.parquet (analytical rocking models)
-//!                       │    └──► wall_responses ─► wall_responses.parquet, wall_storey_peaks.parquet
-//!                       │              (fibre walls; both feed the statistics stages below)
+//!                       │    ├──► wall_responses ─► wall_responses.parquet, wall_storey_peaks.parquet
+//!                       │    │         (fibre walls; both feed the statistics stages below)
+//!                       │    ├──► flexible_sweeps ─► flexible_responses.parquet (with [[flexible_sweeps]]:
+//!                       │    │         the Ch. 5 flexible oscillator over an omega_n grid, study 4)
+//!                       │    └──► wall_profiles ─► wall_selection.parquet, wall_profiles.parquet,
+//!                       │              wall_profile_records.parquet (with [wall_profiles]: 7
+//!                       │              spectrum-compatible records per wall, thesis §7.5/§7.7)
 //!                       │              ├──► demand_models ─► demand_models.parquet (+ ims)
 //!                       │              └──► fragilities ─► fragilities.parquet, ida_points.parquet
 //!                       │                   (MLE, cloud, cloud-to-IDA with cached reruns)
@@ -25,6 +30,8 @@ mod ims_stage;
 mod records_stage;
 mod responses_stage;
 mod spectra_stage;
+pub mod flexible_sweep_stage;
+pub mod wall_profiles_stage;
 pub mod wall_responses_stage;
 
 pub use ims_stage::ImsStage;
@@ -83,6 +90,18 @@ pub const GRAPH: &[StageNode] = &[
         version: WallResponsesStage::VERSION,
         depends_on: &[RecordsStage::NAME],
         outputs: &["wall_responses.parquet", "wall_storey_peaks.parquet"],
+    },
+    StageNode {
+        name: flexible_sweep_stage::NAME,
+        version: flexible_sweep_stage::VERSION,
+        depends_on: &[RecordsStage::NAME],
+        outputs: &[flexible_sweep_stage::OUTPUT],
+    },
+    StageNode {
+        name: wall_profiles_stage::NAME,
+        version: wall_profiles_stage::VERSION,
+        depends_on: &[RecordsStage::NAME],
+        outputs: wall_profiles_stage::OUTPUTS,
     },
     StageNode {
         name: demand_models_stage::NAME,

@@ -56,10 +56,35 @@ pub struct LimitState {
     pub edp: String,
     /// Capacity in the EDP's unit.
     pub capacity: f64,
-    /// IM of the cloud-to-IDA fragility (amplitude-proportional: `pga_g`, `pgv_m_s`, `sa_t1_g`);
-    /// `pga_g` for analytical structures when absent.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub im: Option<String>,
+    /// IMs of the cloud-to-IDA fragilities, one name or a list (`im = "pga_g"` or
+    /// `im = ["t_uni_s", "pga_g"]`), one cloud-to-IDA fragility each. Analytical structures:
+    /// `pga_g`, `pgv_m_s` or `t_uni_s` (thesis Fig 4.16 uses t_uni, which is not proportional to
+    /// the scale factor: every rerun's t_uni is that of the scaled record); `pga_g` when absent.
+    /// Walls: `pga_g`, `pgv_m_s`, `sa_t1_g` (default `sa_t1_g` for drift, `pga_g` for PFA).
+    #[serde(default, deserialize_with = "one_or_many", serialize_with = "one_or_many_ser", skip_serializing_if = "Vec::is_empty")]
+    pub im: Vec<String>,
+}
+
+/// `"a"` or `["a", "b"]` as a list.
+fn one_or_many<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<String>, D::Error> {
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum OneOrMany {
+        One(String),
+        Many(Vec<String>),
+    }
+    Ok(match OneOrMany::deserialize(d)? {
+        OneOrMany::One(s) => vec![s],
+        OneOrMany::Many(v) => v,
+    })
+}
+
+/// A one-element list is written as its element, so a single IM hashes as it always did.
+fn one_or_many_ser<S: serde::Serializer>(v: &[String], s: S) -> Result<S::Ok, S::Error> {
+    match v {
+        [one] => s.serialize_str(one),
+        many => many.serialize(s),
+    }
 }
 
 impl LimitState {
@@ -72,6 +97,15 @@ impl LimitState {
             "peak_angular_acceleration_over_p2_alpha" => r.peak_angular_acceleration_rad_s2 / (r.p_rad_s * r.p_rad_s * r.alpha_rad),
             _ => return None,
         })
+    }
+
+    /// The cloud-to-IDA IMs: [`LimitState::im`], or `default` when none is given.
+    pub fn cloud_to_ida_ims<'a>(&'a self, default: &'a str) -> Vec<&'a str> {
+        if self.im.is_empty() {
+            vec![default]
+        } else {
+            self.im.iter().map(String::as_str).collect()
+        }
     }
 
     /// Name in tables, e.g. `peak_rotation_rad>=0.0075`.
@@ -158,14 +192,16 @@ pub fn solver_settings(structure: &Structure) -> anyhow::Result<SolverSettings> 
 }
 
 /// t_uni of the record scaled by `scale` at `threshold` (m/s²): |s·a| > T ⇔ |a| > T/s.
-fn t_uni(record: &rockfrag_records::Record, scale: f64, threshold: f64) -> anyhow::Result<f64> {
+pub(crate) fn t_uni(record: &rockfrag_records::Record, scale: f64, threshold: f64) -> anyhow::Result<f64> {
     let motion = rockfrag_ims::GroundMotion::new(&record.values, record.dt)?;
     Ok(rockfrag_ims::uniform_duration(&motion, threshold / scale)?)
 }
 
 impl PerRecordStage for ResponsesStage {
     const NAME: &'static str = "responses";
-    const VERSION: u32 = 2;
+    // 3: simultaneous events all applied (a clutch switch coinciding with another event was
+    // lost); blocks default to r_σ (eq 3.29) at every impact, clutched or not.
+    const VERSION: u32 = 3;
     type Output = Vec<ResponseRow>;
 
     fn params(&self) -> serde_json::Value {

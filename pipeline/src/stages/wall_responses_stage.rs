@@ -116,7 +116,9 @@ pub fn models(wall: &WallStructure) -> anyhow::Result<Vec<(String, rockfrag_fibr
 
 impl PerRecordStage for WallResponsesStage {
     const NAME: &'static str = "wall_responses";
-    const VERSION: u32 = 1;
+    /// 2: fused clutched inerter re-engages from the terminal's reset state (fuse force 0), floor
+    /// accelerations in g of 9.80665 m/s² (the fibre runs changed; also keys `wall_reruns`).
+    const VERSION: u32 = 2;
     type Output = Vec<WallResponseRow>;
 
     fn params(&self) -> serde_json::Value {

@@ -1,7 +1,7 @@
 //! Building description ([`BuildingSpec`], TOML) and the complete wall design ([`design`],
 //! [`WallDesign`]) with the thesis tables, the archetype TOML and plain tables for reports.
 
-use crate::ddbd::{self, DesignForces, SubstituteStructure, FLAG_AREA_CORRECTION};
+use crate::ddbd::{self, DesignForces, SubstituteStructure, WallDeformation, FLAG_AREA_CORRECTION};
 use crate::error::{invalid, non_negative, positive, DesignError};
 use crate::inerter::{self, BallScrewGeometry, BallScrewInerter, BarGroup, ConnectorCapacity, PlateLayout, ScrewConnectionSpec};
 use crate::section::{select_bar_diameter, Reinforcement, RockingSection, SectionState};
@@ -85,8 +85,19 @@ pub struct SiteSpec {
 pub struct PerformanceSpec {
     /// Roof drift ratio θ_d (thesis: 0.012).
     pub roof_drift: f64,
-    /// γ_LS of eq 7.10 (1.0 serviceability, 1.25 ultimate).
+    /// γ_LS of eq 7.10 (1.0 serviceability, 1.25 ultimate); used only with
+    /// `wall_deformation = "eq_7_10_times_he"`.
     pub limit_state_factor: f64,
+    /// Elastic wall deformation Δ_w,e of eq 7.9: `"cantilever"` (default: the wall's flexural +
+    /// shear deflection at H_e under the eq 7.6 forces at first dissipater yield) or
+    /// `"eq_7_10_times_he"` (eq 7.10 as printed × H_e); see [`WallDeformation`].
+    #[serde(default)]
+    pub wall_deformation: WallDeformation,
+    /// Include the footing's rotation on the soil of `[model.soil]` in the base rotation at
+    /// yield of eq 7.9, θ_f = M(θ_y)/K_r (eq 6.3, [`ddbd::foundation_rocking_stiffness`]);
+    /// default true (the thesis verifies its design with a pushover of the model on soil, §7.4).
+    #[serde(default = "default_true")]
+    pub foundation_rotation: bool,
     /// Re-centring ratio λ (eq 7.25).
     pub recentring_ratio: f64,
     /// P-Δ coefficient C in M_d = V_b H_e + C Σ W_i Δ_i (0: thesis eq 7.4–7.6 as written).
@@ -105,6 +116,10 @@ pub struct DampingSpec {
     /// Prescribed ξ_eq, bypassing the damping model (for checking the downstream chain).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub prescribed: Option<f64>,
+}
+
+fn default_true() -> bool {
+    true
 }
 
 fn default_area_correction() -> f64 {
@@ -220,6 +235,20 @@ pub struct ConfigurationSpec {
     /// Screw rows of the plate; absent: fewest screws.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub screw_rows: Option<usize>,
+    /// Fuse bars chosen by the designer (thesis Table 7.9); absent: the least-area combination
+    /// of `[inerter.fuse]` with f_y A ≥ E_d. A choice with f_y A < E_d is an error.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fuse_bars: Option<FuseBarsSpec>,
+}
+
+/// `fuse_bars = { count = 3, diameter_mm = 16.0 }` of a configuration: n equal bars.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FuseBarsSpec {
+    /// Number of bars.
+    pub count: usize,
+    /// Bar diameter [mm].
+    pub diameter_mm: f64,
 }
 
 /// `[inerter.fuse]`.
@@ -289,7 +318,9 @@ pub struct ModelSpec {
 }
 
 /// A building: everything needed to design one post-tensioned CLT wall and its inerters.
-/// Validated on deserialisation and by [`design`].
+/// Validated on deserialisation and by [`design`]. The file format (`buildings/README.md`):
+///
+#[doc = include_str!("../buildings/README.md")]
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "RawBuildingSpec")]
 pub struct BuildingSpec {
@@ -513,6 +544,15 @@ impl BuildingSpec {
             if c.screw_rows == Some(0) {
                 return Err(invalid("inerter.configurations.screw_rows", 0, "must be >= 1"));
             }
+            if let Some(b) = c.fuse_bars {
+                if b.count == 0 {
+                    return Err(invalid("inerter.configurations.fuse_bars.count", 0, "must be >= 1"));
+                }
+                positive("inerter.configurations.fuse_bars.diameter_mm", b.diameter_mm)?;
+                if c.characteristic_force_kn.is_none() {
+                    return Err(invalid("inerter.configurations.fuse_bars", &c.name, "needs characteristic_force_kn (no fuse is designed without E_k)"));
+                }
+            }
         }
         positive("inerter.fuse.unbonded_length_m", i.fuse.unbonded_length_m)?;
         positive("inerter.fuse.importance_factor", i.fuse.importance_factor)?;
@@ -579,10 +619,20 @@ pub struct SdofTable {
     pub effective_stiffness: f64,
     /// θ_y [rad] (first dissipater yield).
     pub yield_rotation: f64,
-    /// Δ_w,e [m] (eq 7.10).
+    /// Footing rotation on the soil at first yield, θ_f = M(θ_y)/K_r [rad] (0 when
+    /// `performance.foundation_rotation = false`).
+    pub foundation_rotation: f64,
+    /// Section moment at θ_y, M(θ_y) [kN·m] (the base moment of the forces that deform the
+    /// wall elastically at first yield).
+    pub yield_moment: f64,
+    /// Δ_w,e [m]: elastic wall deformation at H_e at first yield (eq 7.9; see
+    /// [`WallDeformation`]).
     pub wall_elastic_deformation: f64,
-    /// Δ_y,e [m] (eq 7.9).
+    /// Δ_y,e = (θ_y + θ_f) H_e + Δ_w,e [m] (eq 7.9).
     pub yield_displacement: f64,
+    /// Roof drift at first dissipater yield, θ_y + θ_f + Δ_w(h_n)/h_n (what a pushover of the
+    /// designed wall shows; with `eq_7_10_times_he`, Δ_w(h_n) = Δ_w,e h_n/H_e).
+    pub yield_roof_drift: f64,
     /// μ = Δ_d/Δ_y,e.
     pub ductility: f64,
     /// k_el (eq 7.8).
@@ -737,6 +787,9 @@ pub struct DesignConvergence {
     pub k_el_change: f64,
     /// Last change of ξ_eq.
     pub damping_change: f64,
+    /// The automatic cable count and l'_ub were frozen (at the largest values of the last few
+    /// iterations) because the fixed point cycled between neighbouring discrete choices.
+    pub discrete_choices_frozen: bool,
 }
 
 /// Complete design of one wall.
@@ -817,6 +870,8 @@ fn text(name: &str, v: Vec<String>) -> DesignColumn {
 }
 
 const MAX_ITERATIONS: usize = 200;
+const FREEZE_AFTER: usize = 40;
+const FREEZE_WINDOW: usize = 10;
 const TOLERANCE: f64 = 1e-10;
 
 struct Candidate {
@@ -826,8 +881,11 @@ struct Candidate {
     jacobsen: f64,
     k_el: f64,
     yield_rotation: f64,
+    foundation_rotation: f64,
+    yield_moment: f64,
     wall_deformation: f64,
     yield_displacement: f64,
+    yield_roof_drift: f64,
     ductility: f64,
     cables: usize,
     unbonded: f64,
@@ -868,16 +926,33 @@ fn design_candidate(spec: &BuildingSpec, wall: WallCandidate, spectrum: &Elastic
     let m = &spec.materials;
     let ei = m.timber_modulus_kpa * wall.thickness_m * wall.length_m.powi(3) / 12.0;
     let ga = m.timber_shear_modulus_kpa * spec.wall.shear_area_factor * wall.thickness_m * wall.length_m;
+    let hn = heights[heights.len() - 1];
+    let soil = &spec.model.soil;
+    let k_r = ddbd::foundation_rocking_stiffness(wall.length_m, wall.thickness_m, soil.density_t_m3, soil.shear_wave_velocity_m_s, soil.poisson_ratio)?;
     let xi_model = |mu: f64| -> Result<(f64, f64), DesignError> {
         let j = ddbd::flag_jacobsen_damping(mu, ms_ratio)?;
         Ok((spec.damping.prescribed.unwrap_or(spec.damping.elastic + spec.damping.area_correction_factor * j), j))
     };
     let mut k_el = 0.25;
     let (mut xi, mut jac) = xi_model(4.0)?;
-    let mut conv = DesignConvergence { converged: false, iterations: 0, k_el_change: f64::NAN, damping_change: f64::NAN };
+    let mut conv = DesignConvergence { converged: false, iterations: 0, k_el_change: f64::NAN, damping_change: f64::NAN, discrete_choices_frozen: false };
     let mut unbonded = spec.dissipaters.unbonded_length_m.unwrap_or(0.3);
+    // The automatic discrete choices (cable count, rounded l'_ub) can make the fixed point a
+    // limit cycle between two neighbouring choices; after FREEZE_AFTER iterations they are
+    // frozen at the largest value seen in the last FREEZE_WINDOW (more cables, longer fuse:
+    // the conservative side) and the continuous part iterates on.
+    let mut seen: Vec<(usize, f64)> = Vec::new();
+    let mut frozen: Option<(usize, f64)> = None;
     loop {
         conv.iterations += 1;
+        if frozen.is_none() && conv.iterations > FREEZE_AFTER {
+            let recent = &seen[seen.len().saturating_sub(FREEZE_WINDOW)..];
+            frozen = Some((recent.iter().map(|x| x.0).max().unwrap_or(1), recent.iter().map(|x| x.1).fold(unbonded, f64::max)));
+            conv.discrete_choices_frozen = true;
+        }
+        if let Some((_, l)) = frozen {
+            unbonded = l;
+        }
         let sub = ddbd::substitute_structure(&masses, &heights, perf.roof_drift, k_el)?;
         let forces = ddbd::design_forces(&sub, &masses, &heights, &w, spectrum, xi, perf.p_delta_coefficient)?;
         let rotation = (1.0 - k_el) * perf.roof_drift;
@@ -885,7 +960,7 @@ fn design_candidate(spec: &BuildingSpec, wall: WallCandidate, spectrum: &Elastic
         let cable = spec.post_tensioning.cable_area_m2;
         let mut section = section_for(spec, wall, gravity, unbonded);
         let mut sizing = section.size(rotation, forces.design_moment, lambda, cable)?;
-        if spec.dissipaters.unbonded_length_m.is_none() {
+        if spec.dissipaters.unbonded_length_m.is_none() && frozen.is_none() {
             for _ in 0..20 {
                 let c = sizing.state.neutral_axis;
                 let elong = rotation * (wall.length_m - spec.dissipaters.edge_distance_m - c) - 2.0 * spec.dissipaters.anchorage_slip_per_end_m;
@@ -899,17 +974,48 @@ fn design_candidate(spec: &BuildingSpec, wall: WallCandidate, spectrum: &Elastic
                 sizing = section.size(rotation, forces.design_moment, lambda, cable)?;
             }
         }
-        let cables = match spec.post_tensioning.cables {
-            Some(c) => c,
-            None => ((sizing.tendon_force / (m.tendon_stress_limit * m.tendon_yield_stress_kpa * cable)) - 1e-12).ceil().max(1.0) as usize,
+        let cables = match (spec.post_tensioning.cables, frozen) {
+            (Some(c), _) => c,
+            (None, Some((c, _))) => c,
+            (None, None) => ((sizing.tendon_force / (m.tendon_stress_limit * m.tendon_yield_stress_kpa * cable)) - 1e-12).ceil().max(1.0) as usize,
         };
+        seen.push((cables, unbonded));
         let area = cables as f64 * cable;
         let sizing = section.size(rotation, forces.design_moment, lambda, area)?;
         let reinf = Reinforcement { tendon_area: area, initial_tendon_force: sizing.initial_tendon_force, dissipater_area: sizing.dissipater_area };
         let yield_rotation = section.first_yield_rotation(&reinf)?;
-        let wall_deformation = ddbd::wall_elastic_deformation(perf.limit_state_factor, forces.base_shear, ms_ratio, sub.effective_height, ei, ga)?;
-        let yield_displacement = yield_rotation * sub.effective_height + wall_deformation;
+        let yield_moment = section.analyse(yield_rotation, &reinf)?.moment;
+        let he = sub.effective_height;
+        let (wall_deformation, wall_roof) = match perf.wall_deformation {
+            WallDeformation::Cantilever => {
+                // eq 7.6 forces scaled to the base moment at first yield
+                let pattern_moment: f64 = forces.floor_forces.iter().zip(&heights).map(|(f, h)| f * h).sum();
+                let scale = yield_moment / pattern_moment;
+                let fy: Vec<f64> = forces.floor_forces.iter().map(|f| f * scale).collect();
+                (ddbd::cantilever_deflection(&fy, &heights, he, ei, ga)?, ddbd::cantilever_deflection(&fy, &heights, hn, ei, ga)?)
+            }
+            WallDeformation::Eq710TimesHe => {
+                let d = ddbd::wall_elastic_deformation(perf.limit_state_factor, forces.base_shear, ms_ratio, he, ei, ga)?;
+                (d, d * hn / he)
+            }
+        };
+        let foundation_rotation = if perf.foundation_rotation { yield_moment / k_r } else { 0.0 };
+        let base_rotation = yield_rotation + foundation_rotation;
+        let yield_displacement = base_rotation * he + wall_deformation;
+        let yield_roof_drift = base_rotation + wall_roof / hn;
         let ductility = sub.design_displacement / yield_displacement;
+        if ductility <= 0.6 / 0.9 {
+            // k_el = 0.1 + 0.6/μ ≥ 1 leaves no base rotation at the target drift (θ_imp = (1 − k_el) θ_d ≤ 0)
+            return Err(DesignError::Infeasible {
+                cause: format!(
+                    "the wall yields only after the design displacement: the design moment M_d = {:.0} kN·m (V_b = {:.0} kN) needs a tendon force and \
+                     dissipaters whose first yield is at Δ_y = {:.4} m (θ_y = {:.5} rad, Δ_w,e = {:.4} m) > Δ_d = {:.4} m, so μ = {:.3} and \
+                     k_el = 0.1 + 0.6/μ ≥ 1 leaves no base rotation (θ_imp ≤ 0) at the target drift (eq 7.7–7.9)",
+                    forces.design_moment, forces.base_shear, yield_displacement, yield_rotation, wall_deformation, sub.design_displacement, ductility
+                ),
+                inputs: drivers(spec, wall),
+            });
+        }
         let k_new = ddbd::elastic_contribution_factor(ductility)?.clamp(0.1, 1.0);
         let (xi_new, jac_new) = xi_model(ductility)?;
         conv.k_el_change = (k_new - k_el).abs();
@@ -924,8 +1030,11 @@ fn design_candidate(spec: &BuildingSpec, wall: WallCandidate, spectrum: &Elastic
                 jacobsen: jac,
                 k_el,
                 yield_rotation,
+                foundation_rotation,
+                yield_moment,
                 wall_deformation,
                 yield_displacement,
+                yield_roof_drift,
                 ductility,
                 cables,
                 unbonded,
@@ -939,6 +1048,26 @@ fn design_candidate(spec: &BuildingSpec, wall: WallCandidate, spectrum: &Elastic
         k_el = k_new;
         xi = xi_new;
         jac = jac_new;
+    }
+}
+
+/// The inputs that drive the demand on, and the capacity of, a wall candidate (for
+/// [`DesignError::Infeasible`]).
+fn drivers(spec: &BuildingSpec, wall: WallCandidate) -> String {
+    format!(
+        "site.peak_ground_acceleration_g = {} (demand), performance.roof_drift = {} (target), wall.candidates l_w = {} m, b_b = {} m (strength and stiffness)",
+        spec.site.peak_ground_acceleration_g, spec.performance.roof_drift, wall.length_m, wall.thickness_m
+    )
+}
+
+/// A section or bar failure of the only wall candidate is an infeasible design: name what
+/// drives it.
+fn with_drivers(e: DesignError, spec: &BuildingSpec, wall: WallCandidate) -> DesignError {
+    match e {
+        DesignError::NoSectionEquilibrium { .. } | DesignError::NoBarCombination { .. } => {
+            DesignError::Infeasible { cause: format!("the design moment cannot be carried by the section: {e}"), inputs: drivers(spec, wall) }
+        }
+        other => other,
     }
 }
 
@@ -977,7 +1106,7 @@ pub fn design(spec: &BuildingSpec) -> Result<WallDesign, DesignError> {
             Ok(r) => failures.push((wall.length_m, wall.thickness_m, r.4.violation().unwrap_or_default())),
             Err(e) => {
                 if spec.wall.candidates.len() == 1 {
-                    return Err(e);
+                    return Err(with_drivers(e, spec, *wall));
                 }
                 failures.push((wall.length_m, wall.thickness_m, e.to_string()))
             }
@@ -1002,8 +1131,11 @@ pub fn design(spec: &BuildingSpec) -> Result<WallDesign, DesignError> {
         period_rule: c.forces.period_rule,
         effective_stiffness: c.forces.effective_stiffness,
         yield_rotation: c.yield_rotation,
+        foundation_rotation: c.foundation_rotation,
+        yield_moment: c.yield_moment,
         wall_elastic_deformation: c.wall_deformation,
         yield_displacement: c.yield_displacement,
+        yield_roof_drift: c.yield_roof_drift,
         ductility: c.ductility,
         elastic_contribution: c.k_el,
         floor_displacements: c.sub.floor_displacements.clone(),
@@ -1056,7 +1188,21 @@ pub fn design(spec: &BuildingSpec) -> Result<WallDesign, DesignError> {
     for cfg in &inr.configurations {
         let Some(ek) = cfg.characteristic_force_kn else { continue };
         let ed = inr.fuse.importance_factor * ek;
-        let bars = inerter::select_fuse_bars(ed, m.steel_yield_stress_kpa, &inr.fuse.bar_diameters_mm, inr.fuse.max_bars)?;
+        let bars = match cfg.fuse_bars {
+            Some(b) => {
+                let area = b.count as f64 * std::f64::consts::PI * (b.diameter_mm * 1e-3).powi(2) / 4.0;
+                let capacity = m.steel_yield_stress_kpa * area;
+                if capacity < ed {
+                    return Err(invalid(
+                        &format!("inerter.configurations[{}].fuse_bars", cfg.name),
+                        b,
+                        &format!("f_y A = {capacity:.1} kN is below the design force E_d = γ_I E_k = {ed:.1} kN (Table 7.9)"),
+                    ));
+                }
+                BarGroup { count: b.count, diameter_mm: b.diameter_mm, area }
+            }
+            None => inerter::select_fuse_bars(ed, m.steel_yield_stress_kpa, &inr.fuse.bar_diameters_mm, inr.fuse.max_bars)?,
+        };
         let shear = spec.connection.overstrength * m.steel_yield_stress_kpa * bars.area;
         let layout = inerter::plate_layout(&spec.connection, shear, connector.design_capacity, cfg.screw_rows)?;
         fuses.push(FuseRow { name: cfg.name.clone(), clutched: cfg.clutched, apparent_mass_ratio: cfg.apparent_mass_ratio, design_force: ed, bars, unbonded_length: inr.fuse.unbonded_length_m });
@@ -1168,8 +1314,11 @@ impl WallDesign {
                     text("period_rule", vec![format!("{:?}", s.period_rule)]),
                     num("effective_stiffness", "kN/m", vec![s.effective_stiffness]),
                     num("yield_rotation", "rad", vec![s.yield_rotation]),
+                    num("foundation_rotation", "rad", vec![s.foundation_rotation]),
+                    num("yield_moment", "kN m", vec![s.yield_moment]),
                     num("wall_elastic_deformation", "m", vec![s.wall_elastic_deformation]),
                     num("yield_displacement", "m", vec![s.yield_displacement]),
+                    num("yield_roof_drift", "-", vec![s.yield_roof_drift]),
                     num("ductility", "-", vec![s.ductility]),
                     num("k_el", "-", vec![s.elastic_contribution]),
                 ],
@@ -1277,6 +1426,7 @@ impl WallDesign {
                 num("bars", "-", u.iter().map(|r| r.bars.count as f64).collect()),
                 num("bar_diameter", "mm", u.iter().map(|r| r.bars.diameter_mm).collect()),
                 num("area", "m2", u.iter().map(|r| r.bars.area).collect()),
+                num("yield_force", "kN", u.iter().map(|r| r.bars.area * self.spec.materials.steel_yield_stress_kpa).collect()),
                 num("unbonded_length", "m", u.iter().map(|r| r.unbonded_length).collect()),
             ],
         });
@@ -1294,6 +1444,10 @@ impl WallDesign {
                 num("columns", "-", c.iter().map(|r| r.layout.columns as f64).collect()),
                 num("plate_width", "mm", c.iter().map(|r| r.layout.plate_width_mm).collect()),
                 num("plate_height", "mm", c.iter().map(|r| r.layout.plate_height_mm).collect()),
+                num("penetration_t1", "mm", vec![self.connector.penetration_mm; c.len()]),
+                num("embedment_strength_fh1k", "MPa", vec![self.connector.embedment_strength_mpa; c.len()]),
+                num("withdrawal_capacity_rax_k", "kN", vec![self.connector.withdrawal_capacity; c.len()]),
+                num("connector_characteristic_capacity", "kN", vec![self.connector.characteristic_capacity; c.len()]),
                 num("connector_design_capacity", "kN", vec![self.connector.design_capacity; c.len()]),
             ],
         });

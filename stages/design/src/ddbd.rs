@@ -58,8 +58,66 @@ pub fn substitute_structure(masses: &[f64], heights: &[f64], roof_drift: f64, k_
     Ok(SubstituteStructure { floor_displacements: d, design_displacement: dd, effective_mass: s1 / dd, effective_height: sh / s1 })
 }
 
-/// Elastic wall deformation at the effective height, eq 7.10 (Newcombe). The printed equation
-/// is dimensionally a rotation; the bracket is multiplied by H_e here (a dropped factor):
+/// How the elastic wall deformation Δ_w,e of eq 7.9 is obtained (`performance.wall_deformation`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum WallDeformation {
+    /// Default. What eq 7.9 defines: the elastic (flexural + shear) deformation of the wall at
+    /// the effective height *at the instant of first dissipater yield* — the wall as an elastic
+    /// Timoshenko cantilever on its rocking base ([`cantilever_deflection`], E I_w, G A_v with
+    /// A_v = `wall.shear_area_factor` A_w), loaded by the eq 7.6 force distribution scaled so
+    /// that its base moment Σ F_i h_i equals the section's moment at the first-yield rotation θ_y,
+    /// M(θ_y). This is the deformation the thesis "subsequently verified with a pushover" and the
+    /// one behind its Table 7.7 k_el (0.24/0.26/0.26 ⇒ μ = 4.3/3.75/3.75).
+    #[default]
+    #[serde(rename = "cantilever")]
+    Cantilever,
+    /// Eq 7.10 as printed, with γ_LS, read as a drift and multiplied by H_e
+    /// ([`wall_elastic_deformation`]): Newcombe's estimate. For the thesis walls it gives about a
+    /// third of the cantilever deformation (3.5 mm vs ≈ 11 mm at the roof for 3 storeys), hence
+    /// μ ≈ 6–7 instead of ≈ 4 (the reading of rockfrag before issue 10).
+    #[serde(rename = "eq_7_10_times_he")]
+    Eq710TimesHe,
+}
+
+/// Lateral deflection at height `z` [m] of an elastic Timoshenko cantilever clamped at z = 0
+/// under lateral forces `forces` [kN] at `heights` [m]: for each force F at height a,
+/// F [z² (3a − z)/6 (z ≤ a) or a² (3z − a)/6 (z > a)] / (E I) (flexure) + F min(z, a) / (G A_v)
+/// (shear). `flexural_stiffness` E I [kN·m²], `shear_stiffness` G A_v [kN].
+pub fn cantilever_deflection(forces: &[f64], heights: &[f64], z: f64, flexural_stiffness: f64, shear_stiffness: f64) -> Result<f64, DesignError> {
+    if forces.len() != heights.len() {
+        return Err(invalid("forces", forces.len(), "must match the number of heights"));
+    }
+    non_negative("z", z)?;
+    positive("flexural_stiffness", flexural_stiffness)?;
+    positive("shear_stiffness", shear_stiffness)?;
+    let mut d = 0.0;
+    for (f, &a) in forces.iter().zip(heights) {
+        non_negative("heights", a)?;
+        let flex = if z <= a { z * z * (3.0 * a - z) / 6.0 } else { a * a * (3.0 * z - a) / 6.0 };
+        d += f * (flex / flexural_stiffness + z.min(a) / shear_stiffness);
+    }
+    Ok(d)
+}
+
+/// Rocking stiffness K_r [kN·m/rad] of the wall's footing on the soil, eq 6.3 with J = 1 (the
+/// fibre model's soil, spec item 5): footing = wall footprint l_w × b_b, radius of equal inertia
+/// R_r = (b_b l_w³/(3π))^¼, G = ρ V_s², K_r = 8 G R_r³ / (3 (1 − ν)). `density` [t/m³],
+/// `shear_wave_velocity` [m/s].
+pub fn foundation_rocking_stiffness(wall_length: f64, wall_thickness: f64, density: f64, shear_wave_velocity: f64, poisson_ratio: f64) -> Result<f64, DesignError> {
+    positive("wall_length", wall_length)?;
+    positive("wall_thickness", wall_thickness)?;
+    positive("density", density)?;
+    positive("shear_wave_velocity", shear_wave_velocity)?;
+    if !(poisson_ratio.is_finite() && (0.0..0.5).contains(&poisson_ratio)) {
+        return Err(invalid("poisson_ratio", poisson_ratio, "must be in [0, 0.5)"));
+    }
+    let g = density * shear_wave_velocity * shear_wave_velocity;
+    let rr = (wall_thickness * wall_length.powi(3) / (3.0 * PI)).powf(0.25);
+    Ok(8.0 * g * rr.powi(3) / (3.0 * (1.0 - poisson_ratio)))
+}
+
+/// Elastic wall deformation at the effective height, eq 7.10 (Newcombe) as printed, with the
+/// bracket (dimensionally a rotation) multiplied by H_e ([`WallDeformation::Eq710TimesHe`]):
 /// Δ_w,e = γ_LS H_e [V_b (1 − β_s) H_e² / (6 E I_w) + V̄_s / (2 G A_s)], V̄_s = 0.85 V_b.
 pub fn wall_elastic_deformation(
     limit_state_factor: f64,

@@ -36,6 +36,15 @@ pub enum DesignError {
         /// Why.
         reason: String,
     },
+    /// The design procedure cannot produce a wall for these inputs: `cause` says why (with the
+    /// numbers), `inputs` names the building fields that drive it.
+    #[error("infeasible design: {cause}; driven by {inputs}")]
+    Infeasible {
+        /// What makes the design impossible, with the offending values.
+        cause: String,
+        /// The building-file fields (dotted paths, with their values) that drive the cause.
+        inputs: String,
+    },
     /// None of the candidate walls satisfies the design limits.
     #[error("no feasible wall among the candidates: {failures:?}")]
     NoFeasibleWall {

@@ -29,15 +29,21 @@
 //!    slip), sizing A_s and T_pt,0 so that M_s = M_d/(1+λ) and M_pt + M_w = λ M_s; cables: given or
 //!    least count with T ≤ 0.9 f_y A; bars: smallest standard diameter; checks ε_c ≤ 2ε_y,
 //!    T ≤ 0.9 f_y A, (T_0 + N)/A_w ≤ 0.4 f_y,t, ε_s ≤ 5 %.
-//! 9. **Yield and ductility** (eq 7.9–7.10): θ_y at first yield of the tension dissipater,
-//!    Δ_y = θ_y H_e + Δ_w,e, μ = Δ_d/Δ_y; steps 3–9 repeat to a fixed point
-//!    ([`DesignConvergence`], a status).
+//! 9. **Yield and ductility** (eq 7.9): θ_y at first yield of the tension dissipater (section
+//!    analysis), plus the footing rotation θ_f = M(θ_y)/K_r on the soil (eq 6.3); Δ_w,e the
+//!    elastic flexural + shear deflection at H_e of the wall (Timoshenko cantilever) under the
+//!    eq 7.6 forces scaled to the section moment M(θ_y); Δ_y = (θ_y + θ_f) H_e + Δ_w,e,
+//!    μ = Δ_d/Δ_y; steps 3–9 repeat to a fixed point ([`DesignConvergence`], a status; cycling
+//!    automatic cable counts / fuse lengths are frozen at the larger choice). μ ≤ 2/3 (k_el ≥ 1,
+//!    no base rotation left) is [`DesignError::Infeasible`], naming the driving inputs.
 //! 10. **Inerters** ([`inerter`]): φ = R_1/R_2 from equal frequency parameters (eq 7.30–7.34),
 //!     φ_el = φ(1 − k_el) + k_el (eq 7.36); ball-screw devices (eq 7.37–7.43; m_r per device =
 //!     σ Σm/2 for the pair); fuse bars f_y A ≥ E_d = γ_I E_k (Table 7.9); EC5 plate connection
 //!     for V_d,γ = γ_ov f_y A_fuse (eq 7.44–7.49).
 //! 11. **Record selection** ([`selection`], §7.5): k unscaled records whose mean spectrum
-//!     matches a target by relative MSE (exhaustive or greedy + pairwise swaps).
+//!     (the thesis: spectral displacement at 2 %) matches a target (the 2 %-damped S_De) by
+//!     relative MSE; exhaustive when C(n, k) is small, else multi-start pairwise-swap search,
+//!     with a continuous-relaxation lower bound so the optimality gap is reported.
 //!
 //! # Principal types
 //! [`ElasticSpectrum`], [`SubstituteStructure`], [`RockingSection`] / [`SectionState`],
@@ -49,9 +55,17 @@
 //! its TOML), so there is no second copy of the archetype schema to drift.
 //!
 //! # Readings of the thesis (stated, not tuned)
-//! * Eq 7.10 is dimensionally a rotation; the bracket is multiplied by H_e.
-//! * The yield rotation is the section's first dissipater yield; the thesis took its k_el
-//!   (0.24/0.26, Table 7.7) from a pushover, so our μ is larger and k_el ≈ 0.20.
+//! * Δ_w,e of eq 7.9 is what the text defines — the wall's elastic deformation at H_e at the
+//!   instant the dissipaters activate — computed from the wall's E I_w, G A_v and the design force
+//!   distribution at first yield ([`ddbd::WallDeformation::Cantilever`]). Eq 7.10 as printed is
+//!   dimensionally a rotation; × H_e it gives about a third of that deformation (3.5 vs ≈ 11 mm
+//!   at the roof, 3 storeys) and μ ≈ 6–7 (selectable: `eq_7_10_times_he`). With the cantilever
+//!   reading and the footing rotation the designed walls' yield roof drift is within 4 % of their
+//!   fibre-model pushover (tests/test_design_yield_drift_fibre.rs), and μ ≈ 4.3/4.1/4.3 (thesis
+//!   Table 7.7 k_el ⇒ 4.3/3.75/3.75; the 6/9-storey gap is the damping, next item).
+//! * Table 7.2 ξ_eq rests on Fig 7.3 correction factors not given numerically (and not one
+//!   μ-dependent factor: tests/test_building_thesis_tables.rs, item 2); κ = 0.531 gives
+//!   0.124/0.122/0.124 vs 0.13/0.11/0.11.
 //! * Table 7.3 M_d ≠ V_b H_e; Table 7.8 m_r is per device; the fuse, bar, device-geometry and
 //!   screw-row choices of Tables 7.5–7.11 are designer's inputs in `buildings/*.toml`; E_k of
 //!   Table 7.9 comes from response-history analyses (Fig 7.27) and is an input.
@@ -78,9 +92,14 @@ pub mod selection;
 pub mod spectrum;
 
 pub use building::{design, BuildingSpec, ColumnValues, DesignColumn, DesignConvergence, DesignTable, WallDesign};
+
+/// Version of the design computation: bumped when the same building gives different numbers
+/// (2: eq 7.9 cantilever wall deformation + footing rotation, issue 10), for cache keys of
+/// stages that use [`design`].
+pub const DESIGN_VERSION: u32 = 2;
 pub use ddbd::{substitute_structure, SubstituteStructure};
 pub use error::DesignError;
 pub use inerter::{BallScrewInerter, ScrewConnectionSpec};
 pub use section::{RockingSection, SectionState};
-pub use selection::{select_records, Selection, SelectionSettings};
+pub use selection::{select_records, Selection, SelectionSearch, SelectionSettings};
 pub use spectrum::{DampingCorrection, ElasticSpectrum, GroundType, SpectrumType};

@@ -49,3 +49,41 @@ proptest! {
         prop_assert!(s.effective_mass <= m.iter().sum::<f64>() * (1.0 + 1e-12));
     }
 }
+
+#[test]
+fn cantilever_deflection_closed_forms() {
+    // Timoshenko cantilever (eq 7.9's Δ_w,e, WallDeformation::Cantilever), exact to 1e-12 relative:
+    // * tip load P at L: δ(L) = P L³/(3EI) + P L/(GA), δ(z ≤ L) = P z²(3L − z)/(6EI) + P z/(GA);
+    // * load above the point: beyond the load the deflection grows linearly with the slope
+    //   P a²/(2EI) (flexure), the shear part stays P a/(GA);
+    // * Maxwell–Betti reciprocity: δ at z from a unit load at a = δ at a from a unit load at z.
+    use rockfrag_design::ddbd::cantilever_deflection;
+    let (ei, ga, l, p) = (2.865e6, 2.75e5, 9.0, 100.0);
+    let tip = cantilever_deflection(&[p], &[l], l, ei, ga).unwrap();
+    assert!((tip / (p * l.powi(3) / (3.0 * ei) + p * l / ga) - 1.0).abs() < 1e-12);
+    let z = 4.0;
+    let mid = cantilever_deflection(&[p], &[l], z, ei, ga).unwrap();
+    assert!((mid / (p * z * z * (3.0 * l - z) / (6.0 * ei) + p * z / ga) - 1.0).abs() < 1e-12);
+    let (a, zz) = (3.0, 7.0);
+    let above = cantilever_deflection(&[p], &[a], zz, ei, ga).unwrap();
+    let expected = p * a.powi(3) / (3.0 * ei) + p * a * a / (2.0 * ei) * (zz - a) + p * a / ga;
+    assert!((above / expected - 1.0).abs() < 1e-12);
+    let ab = cantilever_deflection(&[1.0], &[a], zz, ei, ga).unwrap();
+    let ba = cantilever_deflection(&[1.0], &[zz], a, ei, ga).unwrap();
+    assert!((ab / ba - 1.0).abs() < 1e-12);
+    // superposition: two forces = sum of the single-force deflections
+    let both = cantilever_deflection(&[p, 2.0 * p], &[a, l], zz, ei, ga).unwrap();
+    let sum = cantilever_deflection(&[p], &[a], zz, ei, ga).unwrap() + cantilever_deflection(&[2.0 * p], &[l], zz, ei, ga).unwrap();
+    assert!((both / sum - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn foundation_rocking_stiffness_eq_6_3() {
+    // K_r = 8 G R_r³/(3(1 − ν)), G = ρ V_s², R_r = (b l³/(3π))^¼: for l = 2.5, b = 0.2, ρ = 2,
+    // V_s = 1000, ν = 0.3 by hand: G = 2e6 kPa, b l³/(3π) = 3.125/9.42478 = 0.331573, R_r³ =
+    // 0.331573^0.75, K_r = 16e6 R_r³ / 2.1; 1e-12 relative.
+    let k = rockfrag_design::ddbd::foundation_rocking_stiffness(2.5, 0.2, 2.0, 1000.0, 0.3).unwrap();
+    let rr3 = (0.2f64 * 2.5f64.powi(3) / (3.0 * std::f64::consts::PI)).powf(0.75);
+    assert!((k / (16e6 * rr3 / 2.1) - 1.0).abs() < 1e-12);
+    assert!(rockfrag_design::ddbd::foundation_rocking_stiffness(2.5, 0.2, 2.0, 1000.0, 0.5).is_err());
+}

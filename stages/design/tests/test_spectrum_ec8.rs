@@ -66,3 +66,36 @@ fn displacement_spectrum_and_inverse() {
     // constant displacement beyond T_D
     assert!((sp.displacement(3.0, 0.11).unwrap() / corner - 1.0).abs() < 1e-12);
 }
+
+/// EN 1998-1 eq 3.2–3.5 and 3.7 written out here: S_De(T) = S_e(T)·(T/2π)², with η given.
+fn ec8_displacement(t: f64, ag: f64, s: f64, tb: f64, tc: f64, td: f64, eta: f64) -> f64 {
+    let se = if t <= tb {
+        ag * s * (1.0 + t / tb * (eta * 2.5 - 1.0))
+    } else if t <= tc {
+        ag * s * eta * 2.5
+    } else if t <= td {
+        ag * s * eta * 2.5 * (tc / t)
+    } else {
+        ag * s * eta * 2.5 * (tc * td / (t * t))
+    };
+    se * (t / (2.0 * PI)).powi(2)
+}
+
+#[test]
+fn two_percent_displacement_spectrum_matches_en1998_formula() {
+    // The §7.5 selection target: the 2 %-damped displacement design spectrum. Reference: EN 1998-1
+    // eq 3.2–3.5, 3.7 above with Table 3.2 (ground B: S = 1.2, T_B = 0.15, T_C = 0.5, T_D = 2 s),
+    // a_g = 0.4·9.81 m/s², and η for ξ = 0.02 from thesis eq 7.12, (0.07/(0.02 + 0.02))^½, or
+    // EN 1998-1 eq 3.6, max((0.10/(0.05 + 0.02))^½, 0.55); tolerance 1e-12 relative over 0.1–2.5 s
+    // and beyond T_D.
+    let ag = 0.4 * G;
+    for (correction, eta) in [(DampingCorrection::ThesisEq712, (0.07f64 / 0.04).sqrt()), (DampingCorrection::En1998, (0.10f64 / 0.07).sqrt().max(0.55))] {
+        let sp = ElasticSpectrum::new(ag, GroundType::B, SpectrumType::Type1, correction).unwrap();
+        for j in 0..=60 {
+            let t = 0.05 * 80f64.powf(j as f64 / 60.0);
+            let ours = sp.displacement(t, 0.02).unwrap();
+            let reference = ec8_displacement(t, ag, 1.2, 0.15, 0.5, 2.0, eta);
+            assert!((ours / reference - 1.0).abs() < 1e-12, "{correction:?} T = {t}: {ours} vs {reference}");
+        }
+    }
+}

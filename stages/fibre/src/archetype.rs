@@ -48,7 +48,8 @@ pub struct Loads {
     pub seismic_weight_kn: Vec<f64>,
     /// Gravity load per floor (kN); vertical mass = load/g, applied as nodal forces.
     pub gravity_load_kn: Vec<f64>,
-    /// g (m/s²).
+    /// g (m/s²) that turns the weights into masses (the archetype data's convention, 9.81 in
+    /// the shipped walls); accelerations are reported in the standard g (9.80665 m/s²).
     pub g_m_s2: f64,
 }
 

@@ -9,8 +9,12 @@
 //!
 //! Clutch: after each converged step the inerter is engaged iff `ü_1·u̇_1 ≥ 0` (floor-1
 //! relative kinematics, Listing 6.1). While disengaged the terminal carries no force (no mass
-//! on the rigid DOF; with a fuse, the fuse force is zero and the terminal is carried along at
-//! zero fuse force), and at re-engagement its velocity/acceleration state is floor 1's.
+//! on the rigid DOF; with a fuse, the terminal is held during the step and the fuse is frozen).
+//! With a fuse, after every step taken disengaged — including the one after which the clutch
+//! re-engages — and at every release, the transient solver puts the terminal at zero fuse force
+//! moving with floor 1 (`x_t = u_1 − δ_p`, `ẋ_t = u̇_1`, `ẍ_t = ü_1` or, as an option, 0: see
+//! `TerminalReset`), so every
+//! engagement starts with the fuse unstressed and the terminal at floor 1's velocity.
 
 use crate::epp_spring::EppSpring;
 

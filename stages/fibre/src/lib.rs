@@ -61,8 +61,12 @@
 //!   A terminal coordinate of mass m_r not loaded by ü_g (it reacts on the ground); without a
 //!   fuse `x_t ≡ u_1` (m_r added to floor 1's relative mass only); with a fuse an EPP spring
 //!   E_s·A/l, f_y,s·A joins `u_1` and `x_t`. Clutch: after each converged step engaged iff
-//!   `ü_1·u̇_1 ≥ 0`; while disengaged the terminal carries no force and is carried at zero fuse
-//!   force with floor 1's velocity/acceleration, so re-engagement starts from floor 1's state.
+//!   `ü_1·u̇_1 ≥ 0`; while disengaged the terminal is held and carries no force; after every
+//!   step taken disengaged (also the one after which the clutch re-engages) and at every release
+//!   it is reset to zero fuse force moving with floor 1 (`x_t = u_1 − δ_p`, `ẋ_t = u̇_1`,
+//!   `ẍ_t = ü_1` by default — spec item 7 and the thesis' OpenSees model, Listing 6.1 — or
+//!   `ẍ_t = F_fuse/m_r = 0`, the terminal's equilibrium, with [`TerminalReset::Equilibrium`]),
+//!   so each engagement starts with the fuse unstressed at floor 1's velocity.
 //!
 //! ## Equations of motion and algorithm
 //! `M ü + C u̇ + F_int(u) = P_gravity − M_g ι ü_g` (relative coordinates; `M_g` excludes m_r;
@@ -78,6 +82,9 @@
 //! (their trapezoidal velocities may ring after contact changes). Static analyses (gravity +
 //! prestress, pushover with displacement control) use full Newton with the dense tangent.
 //! Record: linear interpolation of the samples at the solver's step; the duration is the record's.
+//! Floor accelerations are reported in g = 9.80665 m/s² (`rockfrag_records::STANDARD_GRAVITY`,
+//! the g the records are converted with); the archetype's `loads.g_m_s2` only turns weights into
+//! masses.
 //!
 //! ## Damping (spec item 6)
 //! Rayleigh, ξ = 2 % at lateral modes 1 and 3 of the bare full-contact model (soil + fibres)
@@ -92,8 +99,9 @@
 //! wall self-weight, no leaning-frame P-Δ; 3 one lumped centreline tendon, foundation to roof,
 //! tension-only, ε_0 iterated; 4 EPP dissipaters with 2 mm slip in the yield deformation; 5 soil
 //! of eq 6.3–6.5 with J = 1, equivalent radii, massless foundation, shear key; 6 damping rule
-//! above; 7 grounded floor-1 inerter, clutch on floor-1 relative kinematics, terminal reset at
-//! re-engagement, fuse in series. Small-rotation kinematics in the zero-length elements.
+//! above; 7 grounded floor-1 inerter, clutch on floor-1 relative kinematics, terminal reset to
+//! zero fuse force after every disengaged step (also the re-engaging one), fuse in series.
+//! Small-rotation kinematics in the zero-length elements.
 //!
 //! ## Other equations
 //! Jacobsen's area-based equivalent damping ξ = A_h/(2π F_max Δ_max) (eq 7.11, Jacobsen 1930).
@@ -128,4 +136,4 @@ pub use error::FibreError;
 pub use model::{BaseCondition, FibreWall, WallDofs};
 pub use structure::{ModalAnalysis, Structure};
 pub use pushover::{jacobsen_damping, push_pull, pushover, LoadPattern, PushoverResult, PushoverStatus, PushoverStep};
-pub use transient::{inerter_force, integrate, run_transient, FibreHistory, FibreResponse, SolverStatistics, StepView, TransientSettings, TransientStatus};
+pub use transient::{inerter_force, integrate, run_transient, FibreHistory, FibreResponse, SolverStatistics, StepView, TerminalReset, TransientSettings, TransientStatus};

@@ -15,10 +15,14 @@
 //! [`TransientStatus::Failed`] and everything computed so far.
 //!
 //! After every converged (sub-)step: materials are committed; the clutch rule (eq 6.8) is applied
-//! on floor-1 relative kinematics; a disengaged fused terminal is carried at zero fuse force
-//! with floor 1's velocity and acceleration (spec item 7); Rayleigh damping is on iff no base
-//! edge is open (spec item 6); `C` is rebuilt (`α·M + β·K_beams` at the converged state, plus the
-//! soil dashpots).
+//! on floor-1 relative kinematics; a fused terminal that was disengaged during the step (held,
+//! massless, no fuse force) — whether the clutch stays open or re-engages now — or that is
+//! released now is reset to zero fuse force moving with floor 1: `x_t = u_1 − δ_p`,
+//! `ẋ_t = u̇_1`, and `ẍ_t = ü_1` (spec item 7, [`TerminalReset::FloorAcceleration`], the
+//! default) or `ẍ_t = F_fuse/m_r = 0` ([`TerminalReset::Equilibrium`], an option); Rayleigh
+//! damping is on iff no base edge is open (spec item 6); `C` is rebuilt (`α·M + β·K_beams` at the
+//! converged state, plus the soil dashpots). Floor accelerations are reported in g of
+//! [`rockfrag_records::STANDARD_GRAVITY`] (9.80665 m/s², as the records are converted).
 
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
@@ -39,6 +43,26 @@ pub struct TransientSettings {
     max_halvings: usize,
     line_search: bool,
     record_history: bool,
+    terminal_reset: TerminalReset,
+}
+
+/// The acceleration a fused inerter terminal is given when it is reset after a step taken
+/// disengaged (spec item 7). Position and velocity are always floor 1's (fuse unstressed:
+/// `x_t = u_1 − δ_p`, `ẋ_t = u̇_1`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum TerminalReset {
+    /// `ẍ_t = ü_1`: the terminal's whole kinematic state is floor 1's — spec item 7 ("at
+    /// re-engagement its velocity/acceleration state is reset to floor 1's") and the thesis'
+    /// OpenSees model (Listing 6.1: the inerter DOF is tied to the floor by a rigid link and
+    /// only its mass is switched, so it re-engages with the floor's acceleration). The default.
+    #[default]
+    FloorAcceleration,
+    /// `ẍ_t = F_fuse/m_r = 0`: the terminal's own equation of motion at zero fuse force, so an
+    /// engaged step starts from equilibrium (no `m_r·ü_1·Δt/2` impulse at each engagement).
+    /// An option; it converges to the same solution as `dt → 0`.
+    Equilibrium,
 }
 
 #[derive(Deserialize)]
@@ -51,20 +75,23 @@ struct TransientSettingsRaw {
     max_halvings: usize,
     line_search: bool,
     record_history: bool,
+    #[serde(default)]
+    terminal_reset: TerminalReset,
 }
 
 impl TryFrom<TransientSettingsRaw> for TransientSettings {
     type Error = FibreError;
     fn try_from(r: TransientSettingsRaw) -> Result<Self, FibreError> {
-        TransientSettings::new(r.dt, r.force_tolerance, r.displacement_tolerance, r.max_iterations, r.max_halvings, r.line_search, r.record_history)
+        Ok(TransientSettings::new(r.dt, r.force_tolerance, r.displacement_tolerance, r.max_iterations, r.max_halvings, r.line_search, r.record_history)?.with_terminal_reset(r.terminal_reset))
     }
 }
 
 impl Default for TransientSettings {
     /// `dt = 1e-3 s`, `force_tolerance = 1e-4 kN`, `displacement_tolerance = 1e-8 m`,
-    /// `max_iterations = 25`, `max_halvings = 8`, line search on, no history.
+    /// `max_iterations = 25`, `max_halvings = 8`, line search on, no history,
+    /// [`TerminalReset::FloorAcceleration`] (spec item 7).
     fn default() -> Self {
-        Self { dt: 1e-3, force_tolerance: 1e-4, displacement_tolerance: 1e-8, max_iterations: 25, max_halvings: 8, line_search: true, record_history: false }
+        Self { dt: 1e-3, force_tolerance: 1e-4, displacement_tolerance: 1e-8, max_iterations: 25, max_halvings: 8, line_search: true, record_history: false, terminal_reset: TerminalReset::FloorAcceleration }
     }
 }
 
@@ -87,7 +114,7 @@ impl TransientSettings {
         if max_halvings > 30 {
             return Err(bad("max_halvings", max_halvings as f64, "<= 30"));
         }
-        Ok(Self { dt, force_tolerance, displacement_tolerance, max_iterations, max_halvings, line_search, record_history })
+        Ok(Self { dt, force_tolerance, displacement_tolerance, max_iterations, max_halvings, line_search, record_history, terminal_reset: TerminalReset::default() })
     }
     /// Time step (s).
     pub fn dt(&self) -> f64 {
@@ -120,6 +147,15 @@ impl TransientSettings {
     /// Same settings with history recording switched.
     pub fn with_history(mut self, record: bool) -> Self {
         self.record_history = record;
+        self
+    }
+    /// The acceleration given to a reset fused inerter terminal.
+    pub fn terminal_reset(&self) -> TerminalReset {
+        self.terminal_reset
+    }
+    /// Same settings with another terminal reset rule.
+    pub fn with_terminal_reset(mut self, rule: TerminalReset) -> Self {
+        self.terminal_reset = rule;
         self
     }
 }
@@ -430,7 +466,7 @@ impl Workspace {
     }
 
     /// Accept the trial state: commit materials, clutch, terminal reset, damping switch, C.
-    fn accept(&mut self, s: &mut Structure, stats: &mut SolverStatistics) {
+    fn accept(&mut self, s: &mut Structure, terminal_reset: TerminalReset, stats: &mut SolverStatistics) {
         s.commit(&self.ut);
         self.u.copy_from_slice(&self.ut);
         self.v.copy_from_slice(&self.vt);
@@ -438,17 +474,37 @@ impl Workspace {
         let mut changed = false;
         for ine in &mut s.inerters {
             let j = ine.structure_dof;
+            let stepped_disengaged = !ine.engaged;
             let engage = ine.clutch_rule(self.v[j], self.a[j]);
             if engage != ine.engaged {
                 ine.engaged = engage;
                 stats.clutch_switches += 1;
                 changed = true;
             }
-            if let Some((t, fuse)) = &ine.fuse {
-                if !ine.engaged {
-                    self.u[*t] = self.u[j] - fuse.material().plastic_offset();
-                    self.v[*t] = self.v[j];
-                    self.a[*t] = self.a[j];
+            if let Some((t, fuse)) = &mut ine.fuse {
+                // Terminal reset (spec item 7). During a disengaged step the terminal is held
+                // (constrained, no mass, no fuse force), so its Newmark trial state is
+                // meaningless; after such a step — *including the step after which the clutch
+                // re-engages* — and whenever the clutch is released, the terminal is put where
+                // the fuse is unstressed, moving with floor 1: x_t = u_1 − δ_p, ẋ_t = u̇_1, and
+                // ẍ_t = ü_1 (TerminalReset::FloorAcceleration, spec item 7 and the thesis'
+                // OpenSees model) or ẍ_t = F_fuse/m_r = 0 (TerminalReset::Equilibrium).
+                if stepped_disengaged || !ine.engaged {
+                    let t = *t;
+                    self.u[t] = self.u[j] - fuse.material().plastic_offset();
+                    self.v[t] = self.v[j];
+                    self.a[t] = match terminal_reset {
+                        TerminalReset::FloorAcceleration => self.a[j],
+                        TerminalReset::Equilibrium => 0.0,
+                    };
+                    s.u[t] = self.u[t];
+                    let mut uf = [0.0; 4];
+                    for (x, d) in uf.iter_mut().zip(&fuse.dofs) {
+                        if let Some(i) = d {
+                            *x = self.u[*i];
+                        }
+                    }
+                    fuse.set_trial(&uf); // the fuse's trial state (force 0) matches the reset
                 }
             }
         }
@@ -472,7 +528,7 @@ impl Workspace {
         let ag = ground.at(t0 + dt);
         match self.attempt(s, dt, ag, settings, stats) {
             Ok(()) => {
-                self.accept(s, stats);
+                self.accept(s, settings.terminal_reset(), stats);
                 Ok(())
             }
             Err(reason) => {
@@ -633,7 +689,9 @@ pub fn run_transient(wall: &FibreWall, ground_acceleration_m_s2: &[f64], record_
     let heights = wall.floor_heights();
     let storey: Vec<f64> = wall.archetype().geometry().storey_heights_m.clone();
     let h_total = wall.archetype().total_height();
-    let g = wall.archetype().loads().g_m_s2;
+    // floor accelerations in g: the standard gravity the records are converted with, not the
+    // archetype's `loads.g_m_s2` (which only turns its weights into masses)
+    let g = rockfrag_records::STANDARD_GRAVITY;
     let mut drift = vec![0.0f64; n];
     let mut acc = vec![0.0f64; n];
     let mut shear = vec![0.0f64; n];

@@ -24,10 +24,23 @@ pub enum RerunOutcome {
 /// The structural analysis that Cloud-to-IDA drives: run record `record`
 /// (a [`CloudPoint::record`]) scaled by `scale` and return its critical DCR.
 ///
-/// Implemented for every `FnMut(usize, f64) -> RerunOutcome`.
+/// Implemented for every `FnMut(usize, f64) -> RerunOutcome` (an
+/// amplitude-proportional IM); [`RerunWithIm`] adds the IM of a scaled record
+/// for IMs that are not proportional to the scale (t_uni).
 pub trait Rerun {
     /// Runs `record` scaled by `scale` (> 0).
     fn dcr(&mut self, record: usize, scale: f64) -> RerunOutcome;
+
+    /// The IM of `record` scaled by `scale`. `None` (the default) means the
+    /// IM is amplitude-proportional: `IM(s) = s·IM(1)` (PGA, PGV, Sa).
+    /// Return `Some` for an IM that is not, such as the uniform duration
+    /// t_uni (the time `|s·a_g| > a_up`, which grows with `s` but not in
+    /// proportion); the procedure then uses these values for every rerun and
+    /// for `IM(DCR=1)`.
+    fn im(&mut self, record: usize, scale: f64) -> Option<f64> {
+        let _ = (record, scale);
+        None
+    }
 }
 
 impl<F: FnMut(usize, f64) -> RerunOutcome> Rerun for F {
@@ -36,8 +49,32 @@ impl<F: FnMut(usize, f64) -> RerunOutcome> Rerun for F {
     }
 }
 
+/// A [`Rerun`] for an IM that is not proportional to the scale factor:
+/// `dcr(record, scale)` runs the model, `im(record, scale)` returns the IM of
+/// the scaled record (computed exactly as for the cloud, e.g. t_uni above the
+/// structure's uplift acceleration).
+pub struct RerunWithIm<D, I> {
+    /// The structural analysis.
+    pub dcr: D,
+    /// The IM of a scaled record.
+    pub im: I,
+}
+
+impl<D, I> Rerun for RerunWithIm<D, I>
+where
+    D: FnMut(usize, f64) -> RerunOutcome,
+    I: FnMut(usize, f64) -> f64,
+{
+    fn dcr(&mut self, record: usize, scale: f64) -> RerunOutcome {
+        (self.dcr)(record, scale)
+    }
+    fn im(&mut self, record: usize, scale: f64) -> Option<f64> {
+        Some((self.im)(record, scale))
+    }
+}
+
 /// One rerun: record `record` at `scale` had intensity `im` (= scale × cloud
-/// IM) and DCR `dcr`.
+/// IM for a proportional IM, else [`Rerun::im`]) and DCR `dcr`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct IdaPoint {
     /// Record index.
@@ -68,6 +105,12 @@ pub enum ExclusionReason {
     },
     /// The IDA points cannot be interpolated (equal DCRs or equal scales).
     DegenerateSegment,
+    /// The IM of the record scaled to `DCR = 1` is not finite and `> 0`
+    /// (a non-proportional IM such as t_uni can be 0 at a small scale).
+    NonPositiveIm {
+        /// The IM value.
+        value: f64,
+    },
 }
 
 /// A selected record excluded from the lognormal fit.
@@ -274,7 +317,7 @@ fn trace_record<R: Rerun + ?Sized>(
         log.push(IdaPoint {
             record: p.record,
             scale,
-            im: p.im * scale,
+            im: im_at(p, rerun, scale),
             dcr,
         });
         let ln_d = dcr.ln();
@@ -283,10 +326,7 @@ fn trace_record<R: Rerun + ?Sized>(
             ln_d,
         });
         if ln_d.abs() < s.tolerance() {
-            return Trace::Estimate {
-                im: p.im * scale,
-                residual: None,
-            };
+            return estimate(im_at(p, rerun, scale), scale, None);
         }
         let Some(ln_next) = secant(&nodes) else {
             return Trace::Excluded {
@@ -299,12 +339,28 @@ fn trace_record<R: Rerun + ?Sized>(
                 .iter()
                 .map(|n| n.ln_d.abs())
                 .fold(f64::INFINITY, f64::min);
-            return Trace::Estimate {
-                im: p.im * ln_next.exp(),
-                residual: Some(residual),
-            };
+            let s_final = ln_next.exp();
+            return estimate(im_at(p, rerun, s_final), s_final, Some(residual));
         }
         scale = ln_next.exp();
+    }
+}
+
+/// The IM of record `p` scaled by `scale`: [`Rerun::im`] when the rerun
+/// provides it, else `scale × IM(1)`.
+fn im_at<R: Rerun + ?Sized>(p: CloudPoint, rerun: &mut R, scale: f64) -> f64 {
+    rerun.im(p.record, scale).unwrap_or(p.im * scale)
+}
+
+/// An estimate `IM(DCR=1) = im`, or an exclusion when `im` is not usable.
+fn estimate(im: f64, scale: f64, residual: Option<f64>) -> Trace {
+    if im.is_finite() && im > 0.0 {
+        Trace::Estimate { im, residual }
+    } else {
+        Trace::Excluded {
+            scale,
+            reason: ExclusionReason::NonPositiveIm { value: im },
+        }
     }
 }
 

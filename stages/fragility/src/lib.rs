@@ -17,7 +17,7 @@
 //!   [`FragilityFit`] with a [`FitStatus`] (`Converged`, `MaxIterations`,
 //!   `Stalled`, `Degenerate` with a [`DegenerateReason`]).
 //! * [`CloudPoint`], [`CloudFit`] — cloud data and `ln DCR = ln a + b ln IM`.
-//! * [`CloudToIdaSettings`], [`Rerun`] / [`RerunOutcome`], [`cloud_to_ida`] /
+//! * [`CloudToIdaSettings`], [`Rerun`] / [`RerunOutcome`] / [`RerunWithIm`], [`cloud_to_ida`] /
 //!   [`cloud_to_ida_from_cloud`] → [`CloudToIdaResult`] ([`IdaPoint`],
 //!   [`BoxHalfWidths`], [`Exclusion`], [`CloudToIdaStatus`]).
 //! * [`normal_cdf`], [`normal_ln_cdf`], [`normal_pdf`], [`normal_ln_pdf`],
@@ -78,6 +78,19 @@
 //!    (0.01) or `max_refinements` (2) reruns after the first are spent. The
 //!    estimate is `IM_i(DCR=1) = s·IM_i` at the converged rerun, else the
 //!    final interpolation (reported in `not_within_tolerance`).
+//!
+//!    *IMs not proportional to the scale* (the uniform duration t_uni of
+//!    thesis Fig 3.18 / eq 4.21, used by the Ch. 4 fragilities of Fig 4.16):
+//!    the trace above is carried out in `(ln s, ln DCR)`, which needs no
+//!    assumption about the IM, and the IM of every rerun and of the estimate
+//!    is that of the *scaled record*, `IM_i(s)`, supplied by
+//!    [`Rerun::im`] ([`RerunWithIm`]) and computed exactly as for the cloud;
+//!    `IM_i(DCR=1) = IM_i(s*)` at the converged (or finally interpolated)
+//!    scale `s*`. The selection box (step 2) is unchanged: it is drawn on the
+//!    scale-1 cloud in `(ln IM, ln DCR)`, and its scale-factor limit is on
+//!    `1/DCR_i`, the first rerun's scale, which does not involve the IM.
+//!    An estimate whose IM is not `> 0` is excluded
+//!    ([`ExclusionReason::NonPositiveIm`]).
 //! 4. Reruns that collapse, do not converge or return an invalid DCR exclude
 //!    the record (reported with the scale and reason; the thesis is silent —
 //!    excluding collapses can bias the median upwards if they are frequent).
@@ -124,7 +137,7 @@ mod settings;
 pub use cloud_fit::{CloudFit, CloudPoint};
 pub use cloud_to_ida::{
     cloud_to_ida, cloud_to_ida_from_cloud, CloudToIdaResult, CloudToIdaStatus, Exclusion,
-    ExclusionReason, IdaPoint, Rerun, RerunOutcome,
+    ExclusionReason, IdaPoint, Rerun, RerunOutcome, RerunWithIm,
 };
 pub use error::FragilityError;
 pub use likelihood::{log_likelihood, log_likelihood_gradient, FragilityData};

@@ -6,18 +6,26 @@ use crate::error::{in_range, positive, RockingError};
 use crate::model::{Formulation, InerterConfiguration, RestitutionConvention, SdofRocking, GRAVITY};
 
 /// Coefficient of restitution of the block at impact on `θ = 0`.
+///
+/// The default is the thesis' `r_σ` of eq 3.29 ([`BlockRestitution::InerterCorrected`]), which is
+/// Housner's eq 3.4 for a bare block (σ = 0) bit for bit.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 #[serde(tag = "kind", content = "value", rename_all = "snake_case")]
 pub enum BlockRestitution {
     /// Housner's `r = (1 − 3/2·sin²α)²` (eq 3.4), an energy ratio: `θ̇₂ = (1 − 3/2·sin²α)·θ̇₁`
-    /// whatever the convention (it follows from conservation of angular momentum).
-    #[default]
+    /// whatever the convention (it follows from conservation of angular momentum). Ignores the
+    /// inerter.
     Housner,
-    /// The inerter-corrected `r_σ` of eq 3.29 (energy ratio by construction); equals Housner's for
-    /// σ = 0. For a clutched pair, `r_σ` applies if the clutch is engaged at the instant of impact
-    /// (the usual case: the block speeds up as it falls back) and Housner's `r` otherwise, because
-    /// a disengaged flywheel exchanges no momentum with the block.
+    /// The inerter-corrected `r_σ` of eq 3.29 (energy ratio by construction; the thesis' choice,
+    /// default); equals Housner's for σ = 0. As in eq 3.29, a clutched pair uses `r_σ` with its σ
+    /// at every impact, whatever the clutch state just before it.
+    #[default]
     InerterCorrected,
+    /// A documented alternative to eq 3.29 for a clutched pair (not the thesis'): `r_σ` if the
+    /// clutch is engaged just before impact and Housner's `r` otherwise, on the argument that a
+    /// disengaged flywheel exchanges no momentum with the block. Same as
+    /// [`BlockRestitution::InerterCorrected`] for a single inerter or a bare block.
+    InerterCorrectedIfEngaged,
     /// A given coefficient `r ∈ (0, 1]`, read according to the block's [`RestitutionConvention`].
     Coefficient(f64),
 }
@@ -40,14 +48,15 @@ pub struct RigidBlockParameters {
 }
 
 impl RigidBlockParameters {
-    /// A bare nonlinear block with Housner's restitution.
+    /// A bare nonlinear block with the thesis' restitution `r_σ` (eq 3.29; Housner's eq 3.4 while
+    /// bare).
     pub fn new(slenderness: f64, half_diagonal: f64) -> Self {
         Self {
             slenderness,
             half_diagonal,
             inerter: InerterConfiguration::None,
             formulation: Formulation::Nonlinear,
-            restitution: BlockRestitution::Housner,
+            restitution: BlockRestitution::InerterCorrected,
             restitution_convention: RestitutionConvention::EnergyRatio,
         }
     }
@@ -227,7 +236,8 @@ impl SdofRocking for RigidBlock {
         let alpha = self.params.slenderness;
         match self.params.restitution {
             BlockRestitution::Housner => inerter_velocity_factor(alpha, 0.0),
-            BlockRestitution::InerterCorrected => {
+            BlockRestitution::InerterCorrected => inerter_velocity_factor(alpha, self.apparent_mass_ratio()),
+            BlockRestitution::InerterCorrectedIfEngaged => {
                 let sigma = if engaged { self.apparent_mass_ratio() } else { 0.0 };
                 inerter_velocity_factor(alpha, sigma)
             }

@@ -14,6 +14,10 @@
 //! Events: after every accepted step each event function is sampled at 5 interior points of the
 //! dense output and at the step end; the earliest sign change in the prescribed direction is
 //! bracketed and located with Illinois regula falsi to `event_tol` relative precision in time.
+//! Every other event whose crossing lies within that tolerance of the earliest one is reported
+//! with it ([`SegmentEnd::Event`]'s `fired` set): e.g. with ξ_up = 0 the flexible oscillator's
+//! uplift-rate event is proportional to `u̇` and crosses at the very instant of the clutch switch
+//! on `Ẋ = u̇`; handling only the first one silently lost the switch.
 
 use crate::roots::{before, locate_crossing};
 use crate::solver::{sign, EventDirection, HybridSystem, SolveStats, SolverSettings, MAX_EVENTS};
@@ -109,10 +113,17 @@ impl<const N: usize> DenseStep<N> {
 pub enum SegmentEnd {
     /// The end time was reached.
     Reached,
-    /// Event `index` was located; the returned state is on the post-crossing side.
+    /// Event `index` was located; the returned state is on the post-crossing side of every
+    /// event in `fired`.
     Event {
-        /// Index of the event function.
+        /// Index of the earliest located event function (the lowest index among equals).
         index: usize,
+        /// Every event function that crossed at this instant, `index` included: those whose
+        /// located crossing lies within the location tolerance (`event_tol·max(|t|, 1 s)`) of the
+        /// earliest one. The segment ends at the latest of these crossings, so that none of them
+        /// fires again on restart. Drivers must apply all of them (in the model's documented
+        /// order) before integrating on.
+        fired: EventSet,
     },
     /// The step budget is exhausted.
     MaxSteps,
@@ -131,6 +142,39 @@ impl SegmentEnd {
             SegmentEnd::StepSizeUnderflow => Some(SolveStatus::StepSizeUnderflow { t }),
             SegmentEnd::Event { .. } => None,
         }
+    }
+}
+
+/// A set of event-function indices (below [`MAX_EVENTS`]): the events that fired at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct EventSet(u32);
+
+impl EventSet {
+    /// The empty set.
+    pub const EMPTY: EventSet = EventSet(0);
+    /// The set holding only `index`.
+    pub fn only(index: usize) -> EventSet {
+        EventSet(1 << index)
+    }
+    /// Adds `index`.
+    pub fn insert(&mut self, index: usize) {
+        self.0 |= 1 << index;
+    }
+    /// Whether `index` is in the set.
+    pub fn contains(&self, index: usize) -> bool {
+        index < 32 && self.0 & (1 << index) != 0
+    }
+    /// Whether the set is empty.
+    pub fn is_empty(&self) -> bool {
+        self.0 == 0
+    }
+    /// Number of events in the set.
+    pub fn len(&self) -> usize {
+        self.0.count_ones() as usize
+    }
+    /// How many of the indices in `range` are in the set.
+    pub fn count_in(&self, range: std::ops::Range<usize>) -> usize {
+        range.filter(|&i| self.contains(i)).count()
     }
 }
 
@@ -344,9 +388,12 @@ impl DormandPrince5 {
             // Event detection: sample interior points and the end of the step.
             if n_events > 0 {
                 let mut found: Option<(usize, f64)> = None;
+                // Located crossing of every event triggered in the current sample interval.
+                let mut located = [f64::NAN; MAX_EVENTS];
                 let mut g = [0.0f64; MAX_EVENTS];
                 let mut refs = reference;
                 let mut prev_t = t;
+                let mut simultaneous: Option<(usize, f64, EventSet)> = None;
                 for j in 1..=EVENT_SAMPLES + 1 {
                     let tj = if j == EVENT_SAMPLES + 1 { t_new } else { t + h_step * j as f64 / (EVENT_SAMPLES + 1) as f64 };
                     let yj = if j == EVENT_SAMPLES + 1 { y_new } else { dense.state_at(tj) };
@@ -378,12 +425,35 @@ impl DormandPrince5 {
                                 }
                             }
                             let te = locate_crossing(g_i, lo, tj, pre, tol);
+                            located[i] = te;
                             if found.is_none() || found.is_some_and(|(_, tf)| te < tf) {
                                 found = Some((i, te));
                             }
                         }
                     }
-                    if found.is_some() {
+                    if let Some((index, te_first)) = found {
+                        // Simultaneous events: every crossing within the location tolerance of
+                        // the earliest fires with it; the segment ends at the latest of them, and
+                        // any other event already on its post side there (e.g. one that crossed
+                        // within the location tolerance of that instant) fires too.
+                        let tol = self.settings.event_tol() * tj.abs().max(1.0) + 4.0 * f64::EPSILON * tj.abs();
+                        let mut fired = EventSet::EMPTY;
+                        let mut te = te_first;
+                        for (i, &tl) in located.iter().enumerate().take(n_events) {
+                            if tl.is_finite() && tl <= te_first + tol {
+                                fired.insert(i);
+                                te = te.max(tl);
+                            }
+                        }
+                        let ye = if te >= t_new { y_new } else { dense.state_at(te) };
+                        let mut ge = [0.0f64; MAX_EVENTS];
+                        sys.events(te.min(t_last), &ye, &mut ge[..n_events]);
+                        for i in 0..n_events {
+                            if !fired.contains(i) && triggered(sys.event_direction(i), refs[i], ge[i]) {
+                                fired.insert(i);
+                            }
+                        }
+                        simultaneous = Some((index, te, fired));
                         break;
                     }
                     for i in 0..n_events {
@@ -393,11 +463,11 @@ impl DormandPrince5 {
                     }
                     prev_t = tj;
                 }
-                if let Some((index, te)) = found {
+                if let Some((index, te, fired)) = simultaneous {
                     dense.t_stop = te;
                     observer(&dense);
                     let ye = if te >= t_new { y_new } else { dense.state_at(te) };
-                    return Segment { end: SegmentEnd::Event { index }, t: te, y: ye, h_next: h_step };
+                    return Segment { end: SegmentEnd::Event { index, fired }, t: te, y: ye, h_next: h_step };
                 }
                 reference = refs;
             }

@@ -629,27 +629,46 @@ pub(crate) fn run(osc: &FlexibleOscillator, excitation: &dyn Excitation, initial
             status = end;
             break;
         }
-        let SegmentEnd::Event { index } = seg.end else {
+        let SegmentEnd::Event { fired, .. } = seg.end else {
             status = SolveStatus::Completed; // unreachable: every other end is terminal above
             break;
         };
+        // All events that fired at this instant, in a defined order: overturning (terminal),
+        // clutch switches (no state jump), then the uplift or impact (after which the clutch is
+        // re-evaluated from the new state).
         let clutch_base = if rocking { 2 } else { 4 };
-        if index >= clutch_base {
-            // Clutch switch (eq 5.43): Ẋ or Ẍ changed sign.
+        if rocking && fired.contains(1) {
             stats.events += 1;
+            peaks.rotation = peaks.rotation.max(OVERTURNING_ROTATION);
+            event(history.as_mut(), t, EventKind::Overturned, y[1], y[1]);
+            status = SolveStatus::Overturned { t };
+            break;
+        }
+        let switches = if clutched { fired.count_in(clutch_base..clutch_base + 2) } else { 0 };
+        if switches > 0 {
+            // Clutch switch (eq 5.43): Ẋ or Ẍ changed sign. The state is on the post side of
+            // every fired crossing, so the sign of Ẋ·Ẍ there decides; at an exact zero, each
+            // fired sign change toggles the clutch once.
+            stats.events += switches as u64;
             let k = phase.kin(t, &y);
             let prod = k.xd * k.xdd;
-            engaged = if prod > 0.0 {
+            let now = if prod > 0.0 {
                 true
             } else if prod < 0.0 {
                 false
             } else {
-                !engaged
+                engaged ^ (switches % 2 == 1)
             };
-            let kind = if engaged { EventKind::ClutchEngaged } else { EventKind::ClutchReleased };
-            event(history.as_mut(), t, kind, y[1], y[1]);
-            continue;
+            if now != engaged {
+                engaged = now;
+                let kind = if engaged { EventKind::ClutchEngaged } else { EventKind::ClutchReleased };
+                event(history.as_mut(), t, kind, y[1], y[1]);
+            }
+            phase.engaged = engaged;
         }
+        let Some(index) = (0..clutch_base).find(|&i| fired.contains(i)) else {
+            continue;
+        };
         if !rocking {
             match index {
                 0 | 1 => {

@@ -29,8 +29,8 @@
 //! * clutched pair (eq 3.11): the inertance acts only while `ü/u̇ > 0` at the terminal, i.e. while
 //!   `θ̇·θ̈ > 0` (the block speeds up); since `θ̈ = k·Q` with `k > 0` in both clutch states, the
 //!   switches are the sign changes of `θ̇` and of the load `Q`, located as events;
-//! * impact at θ = 0: Housner's `r = (1 − 3/2 sin²α)²` (eq 3.4), the inerter's `r_σ` (eq 3.29), or a
-//!   given r; inerter force per unit mass `F_r/m = σRθ̈cosφ` (eq 3.13).
+//! * impact at θ = 0: the inerter's `r_σ` (eq 3.29, the default; Housner's `r = (1 − 3/2 sin²α)²`,
+//!   eq 3.4, when σ = 0), Housner's r whatever σ, or a given r; inerter force per unit mass `F_r/m = σRθ̈cosφ` (eq 3.13).
 //!
 //! Post-tensioned wall (§4.2–4.4): seismic/gravity mass ratio `m_ratio`, `p_w = √(g/(R m_ratio))`
 //! (eq 4.4), tendon `EA/W`, prestress `P0/W`, σ = m_r/m_sis: uplift at
@@ -84,9 +84,18 @@
 //!   `EnergyRatio` (default, eq 3.3: `θ̇₂ = √r·θ̇₁`) or `VelocityRatio` (`θ̇₂ = r·θ̇₁`). Housner's eq 3.4
 //!   and eq 3.29 are energy ratios derived from angular momentum, so they always give
 //!   `θ̇₂ = (1 − 3/2 sin²α + ¾σcos²α)/(1 + ¾σcos²α)·θ̇₁` (0.955 for α = 10°, as quoted in Fig 3.8).
-//! * **Clutched pair at impact**: `r_σ` applies if the clutch is engaged just before impact (the
-//!   usual case), Housner's r otherwise.
+//! * **Restitution of the block**: `r_σ` of eq 3.29 by default (Housner's eq 3.4 when bare).
+//! * **Clutched pair at impact**: `r_σ` with the device's σ at every impact, as eq 3.29 (it makes
+//!   no distinction by clutch state); the alternative "r_σ only if engaged just before impact,
+//!   Housner's r otherwise" is [`BlockRestitution::InerterCorrectedIfEngaged`].
 //! * **Overturning**: `|θ| >= π/2` ([`OVERTURNING_ROTATION`]).
+//! * **Simultaneous events**: every event whose crossing lies within the location tolerance of the
+//!   earliest one is applied at that instant before integration resumes, in every model, in the
+//!   order overturning (ends the run), clutch switches (one toggle per switch event; the flexible
+//!   model takes the sign of `Ẋ·Ẍ` on the post side), then the uplift or impact (after which the
+//!   clutch is re-evaluated). With ξ_up = 0 the flexible model's uplift-rate event `∝ u̇` always
+//!   coincides with the clutch event `Ẋ = u̇`; handling only the first of them lost clutch
+//!   switches and made clutched results depend on rtol.
 //! * **At rest**: after an impact the body is set to rest when `|θ̇₂| < 10⁻⁵·p·α` or when two
 //!   impacts are closer than `10⁻⁹/p` (see [`simulate`](mod@simulate)); it re-uplifts when `|a_g|`
 //!   exceeds the threshold again.

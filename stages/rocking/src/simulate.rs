@@ -10,6 +10,10 @@
 //! * **Rocking**: Dormand–Prince 5(4) on `(θ, θ̇)` with the event functions `sgnθ·θ` (impact),
 //!   `π/2 − |θ|` (overturning) and, for a clutched pair, `θ̇` and the load `Q` (the clutch condition
 //!   `θ̇·θ̈ > 0` of eq 3.11 changes only where one of them changes sign, because `θ̈ = k·Q`, `k > 0`).
+//! * **Simultaneous events**: every event that crosses within the location tolerance of the
+//!   earliest one is applied at that instant before integration resumes
+//!   ([`SegmentEnd::Event`]'s `fired`), in this order: overturning (ends the run), clutch
+//!   switches (one toggle per switch event), impact (after which the clutch is re-evaluated).
 //! * **Impact**: `θ̇₂ = e·θ̇₁` with the model's velocity factor, pivot switches. The body is set to
 //!   rest when `|θ̇₂| < 10⁻⁵·p·α` (post-impact kinetic energy below ~10⁻¹⁰ of the uplift scale
 //!   `(pα)²`; the largest free-rocking excursion it could still produce is below `10⁻¹⁰·α`), or when two
@@ -270,52 +274,54 @@ fn run_sdof(model: &dyn SdofRocking, excitation: &dyn Excitation, initial: &Init
             status = end;
             break;
         }
-        match seg.end {
-            SegmentEnd::Event { index: 1 } => {
-                stats.events += 1;
-                peaks.rotation = peaks.rotation.max(OVERTURNING_ROTATION);
-                if let Some(h) = history.as_mut() {
-                    h.events.push(EventRecord { t, kind: EventKind::Overturned, angular_velocity_before: y[1], angular_velocity_after: y[1] });
-                }
-                status = SolveStatus::Overturned { t };
-                break;
+        let SegmentEnd::Event { fired, .. } = seg.end else {
+            status = SolveStatus::Completed; // unreachable: every other end is terminal above
+            break;
+        };
+        // All events that fired at this instant, in a defined order: overturning (terminal),
+        // then clutch switches (no state jump), then the impact.
+        if fired.contains(1) {
+            stats.events += 1;
+            peaks.rotation = peaks.rotation.max(OVERTURNING_ROTATION);
+            if let Some(h) = history.as_mut() {
+                h.events.push(EventRecord { t, kind: EventKind::Overturned, angular_velocity_before: y[1], angular_velocity_after: y[1] });
             }
-            SegmentEnd::Event { index: 0 } => {
-                stats.events += 1;
-                stats.impacts += 1;
-                let v1 = y[1];
-                let v2 = model.impact_velocity_factor(engaged) * v1;
-                let accumulating = t - last_impact < rest_interval;
-                last_impact = t;
-                y = [0.0, v2];
-                if v2.abs() < rest_velocity || accumulating {
-                    rocking = false;
-                    if let Some(h) = history.as_mut() {
-                        h.events.push(EventRecord { t, kind: EventKind::Impact, angular_velocity_before: v1, angular_velocity_after: v2 });
-                        h.events.push(EventRecord { t, kind: EventKind::SetToRest, angular_velocity_before: v2, angular_velocity_after: 0.0 });
-                    }
-                    stats.events += 1;
-                    continue;
-                }
-                side = if v2 != 0.0 { sign(v2) } else { -side };
-                engaged = engaged_for(model, clutched, t, 0.0, v2, side, excitation);
-                if let Some(h) = history.as_mut() {
-                    h.events.push(EventRecord { t, kind: EventKind::Impact, angular_velocity_before: v1, angular_velocity_after: v2 });
-                }
-            }
-            // terminal ends were handled above
-            SegmentEnd::Reached | SegmentEnd::MaxSteps | SegmentEnd::StepSizeUnderflow => {
-                status = SolveStatus::Completed;
-                break;
-            }
-            SegmentEnd::Event { .. } => {
-                // Clutch switch (θ̇ or Q changed sign): θ̇·Q changes sign, so the clutch toggles.
+            status = SolveStatus::Overturned { t };
+            break;
+        }
+        // Clutch switches (θ̇ or Q changed sign): each sign change flips the sign of θ̇·Q, so the
+        // clutch toggles once per fired switch event (θ̇ and Q together leave it unchanged).
+        for index in 2..4 {
+            if fired.contains(index) {
                 stats.events += 1;
                 engaged = !engaged;
                 if let Some(h) = history.as_mut() {
                     let kind = if engaged { EventKind::ClutchEngaged } else { EventKind::ClutchReleased };
                     h.events.push(EventRecord { t, kind, angular_velocity_before: y[1], angular_velocity_after: y[1] });
                 }
+            }
+        }
+        if fired.contains(0) {
+            stats.events += 1;
+            stats.impacts += 1;
+            let v1 = y[1];
+            let v2 = model.impact_velocity_factor(engaged) * v1;
+            let accumulating = t - last_impact < rest_interval;
+            last_impact = t;
+            y = [0.0, v2];
+            if v2.abs() < rest_velocity || accumulating {
+                rocking = false;
+                if let Some(h) = history.as_mut() {
+                    h.events.push(EventRecord { t, kind: EventKind::Impact, angular_velocity_before: v1, angular_velocity_after: v2 });
+                    h.events.push(EventRecord { t, kind: EventKind::SetToRest, angular_velocity_before: v2, angular_velocity_after: 0.0 });
+                }
+                stats.events += 1;
+                continue;
+            }
+            side = if v2 != 0.0 { sign(v2) } else { -side };
+            engaged = engaged_for(model, clutched, t, 0.0, v2, side, excitation);
+            if let Some(h) = history.as_mut() {
+                h.events.push(EventRecord { t, kind: EventKind::Impact, angular_velocity_before: v1, angular_velocity_after: v2 });
             }
         }
     }

@@ -35,15 +35,19 @@ fn block_under_pulses_matches_rk4_reference() {
     let tp = 2.0 * std::f64::consts::PI / w;
     let duration = 3.0;
     let housner = 1.0 - 1.5 * alpha.sin().powi(2);
-    for (label, inerter, sigma, clutch) in [
-        ("bare", InerterConfiguration::None, 0.0, Clutch::Always),
-        ("single", InerterConfiguration::Single { apparent_mass_ratio: 0.5 }, 0.5, Clutch::Always),
-        ("clutched", InerterConfiguration::ClutchedPair { apparent_mass_ratio: 0.5 }, 0.5, Clutch::Clutched),
+    // Eq 3.29 (the default) applies r_σ at every impact, clutch engaged or not; the documented
+    // option `InerterCorrectedIfEngaged` falls back to Housner's r when the clutch is free.
+    for (label, inerter, sigma, clutch, restitution) in [
+        ("bare", InerterConfiguration::None, 0.0, Clutch::Always, BlockRestitution::InerterCorrected),
+        ("single", InerterConfiguration::Single { apparent_mass_ratio: 0.5 }, 0.5, Clutch::Always, BlockRestitution::InerterCorrected),
+        ("clutched", InerterConfiguration::ClutchedPair { apparent_mass_ratio: 0.5 }, 0.5, Clutch::Clutched, BlockRestitution::InerterCorrected),
+        ("clutched if-engaged", InerterConfiguration::ClutchedPair { apparent_mass_ratio: 0.5 }, 0.5, Clutch::Clutched, BlockRestitution::InerterCorrectedIfEngaged),
     ] {
         let q = 0.75 * sigma * alpha.cos().powi(2);
         let e_sigma = (1.0 - 1.5 * alpha.sin().powi(2) + q) / (1.0 + q);
-        let block = RigidBlock::new(RigidBlockParameters::new(alpha, r).with_inerter(inerter).with_restitution(BlockRestitution::InerterCorrected, RestitutionConvention::EnergyRatio)).unwrap();
-        let rm = RefModel::Block { alpha, r, sigma, clutch, e_engaged: e_sigma, e_free: housner };
+        let block = RigidBlock::new(RigidBlockParameters::new(alpha, r).with_inerter(inerter).with_restitution(restitution, RestitutionConvention::EnergyRatio)).unwrap();
+        let e_free = if restitution == BlockRestitution::InerterCorrectedIfEngaged { housner } else { e_sigma };
+        let rm = RefModel::Block { alpha, r, sigma, clutch, e_engaged: e_sigma, e_free };
         for (shape, amp) in [("sine", 1.5 * G * alpha), ("cosine", 1.2 * G * alpha)] {
             let (sim, refr) = if shape == "sine" {
                 let exc = SinePulse::new(amp, w, duration).unwrap();
