@@ -23,33 +23,6 @@ use common::*;
 use std::collections::BTreeMap;
 use std::path::Path;
 
-/// EN 1998-1 Table 3.2 (Type 1): S, T_B, T_C, T_D for ground types A–E.
-fn type1_shape(ground: &str) -> (f64, f64, f64, f64) {
-    match ground {
-        "A" => (1.0, 0.15, 0.4, 2.0),
-        "B" => (1.2, 0.15, 0.5, 2.0),
-        "C" => (1.15, 0.20, 0.6, 2.0),
-        "D" => (1.35, 0.20, 0.8, 2.0),
-        "E" => (1.4, 0.15, 0.5, 2.0),
-        other => panic!("ground type {other}"),
-    }
-}
-
-/// EN 1998-1 eq 3.2–3.5 and 3.7 with damping correction η: S_De in a_g's length unit.
-fn ec8_type1_displacement(t: f64, ag: f64, ground: &str, eta: f64) -> f64 {
-    let (s, tb, tc, td) = type1_shape(ground);
-    let se = if t <= tb {
-        ag * s * (1.0 + t / tb * (2.5 * eta - 1.0))
-    } else if t <= tc {
-        ag * s * eta * 2.5
-    } else if t <= td {
-        ag * s * eta * 2.5 * tc / t
-    } else {
-        ag * s * eta * 2.5 * tc * td / (t * t)
-    };
-    se * (t / (2.0 * std::f64::consts::PI)).powi(2)
-}
-
 fn mse(mean: &[f64], target: &[f64], periods: &[f64]) -> f64 {
     let used: Vec<usize> = (0..periods.len()).filter(|&j| periods[j] >= 0.1 && periods[j] <= 2.5).collect();
     used.iter().map(|&j| ((mean[j] - target[j]) / target[j]).powi(2)).sum::<f64>() / used.len() as f64
@@ -58,13 +31,6 @@ fn mse(mean: &[f64], target: &[f64], periods: &[f64]) -> f64 {
 fn mean_of(spectra: &[&Vec<f64>]) -> Vec<f64> {
     let k = spectra.len() as f64;
     (0..spectra[0].len()).map(|j| spectra.iter().map(|s| s[j]).sum::<f64>() / k).collect()
-}
-
-fn bools(t: &rockfrag_outputs::Table, name: &str) -> Vec<bool> {
-    match &t.column(name).unwrap_or_else(|| panic!("column {name}")).data {
-        rockfrag_outputs::ColumnData::Bool(v) => v.clone(),
-        other => panic!("{name} is not a boolean column: {other:?}"),
-    }
 }
 
 /// Run the selection for k and return (record ids, selected flags, reported MSE, report text).

@@ -38,13 +38,6 @@ configurations = [
 rsn = [1063, 529]
 "#;
 
-fn bools(t: &rockfrag_outputs::Table, name: &str) -> Vec<bool> {
-    match &t.column(name).unwrap().data {
-        rockfrag_outputs::ColumnData::Bool(v) => v.clone(),
-        other => panic!("{other:?}"),
-    }
-}
-
 #[test]
 fn stage_rows_equal_rockfrag_simulate_of_the_same_case() {
     let tmp = tempfile::tempdir().unwrap();

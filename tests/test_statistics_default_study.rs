@@ -11,13 +11,6 @@
 mod common;
 use common::*;
 
-fn bools(t: &rockfrag_outputs::Table, name: &str) -> Vec<bool> {
-    match &t.column(name).unwrap().data {
-        rockfrag_outputs::ColumnData::Bool(v) => v.clone(),
-        other => panic!("{other:?}"),
-    }
-}
-
 fn count_files(dir: &std::path::Path) -> usize {
     if !dir.exists() {
         return 0;

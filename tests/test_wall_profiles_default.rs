@@ -22,29 +22,6 @@
 mod common;
 use common::*;
 use std::collections::BTreeMap;
-use std::f64::consts::PI;
-
-/// EN 1998-1 eq 3.2–3.5 and 3.7 (Type 1, ground B: S = 1.2, T_B = 0.15, T_C = 0.5, T_D = 2 s).
-fn sde_ground_b(t: f64, ag: f64, eta: f64) -> f64 {
-    let (s, tb, tc, td) = (1.2, 0.15, 0.5, 2.0);
-    let se = if t <= tb {
-        ag * s * (1.0 + t / tb * (2.5 * eta - 1.0))
-    } else if t <= tc {
-        ag * s * eta * 2.5
-    } else if t <= td {
-        ag * s * eta * 2.5 * tc / t
-    } else {
-        ag * s * eta * 2.5 * tc * td / (t * t)
-    };
-    se * (t / (2.0 * PI)).powi(2)
-}
-
-fn bools(t: &rockfrag_outputs::Table, name: &str) -> Vec<bool> {
-    match &t.column(name).unwrap_or_else(|| panic!("column {name}")).data {
-        rockfrag_outputs::ColumnData::Bool(v) => v.clone(),
-        other => panic!("{name} is not boolean: {other:?}"),
-    }
-}
 
 #[test]
 fn seven_record_profiles_match_their_records_and_are_cached() {
@@ -81,7 +58,7 @@ fn seven_record_profiles_match_their_records_and_are_cached() {
         .iter()
         .map(|&j| {
             let mean = sd.iter().map(|s| s[j]).sum::<f64>() / 7.0;
-            let target = sde_ground_b(periods[j], ag, eta);
+            let target = ec8_type1_displacement(periods[j], ag, "B", eta);
             ((mean - target) / target).powi(2)
         })
         .sum::<f64>()

@@ -86,3 +86,39 @@ pub fn study(dir: &Path, records: &Path, extra: &str) -> PathBuf {
     std::fs::write(&path, text).unwrap();
     path
 }
+
+/// A boolean column.
+pub fn bools(t: &Table, name: &str) -> Vec<bool> {
+    match &t.column(name).unwrap_or_else(|| panic!("column {name}")).data {
+        ColumnData::Bool(v) => v.clone(),
+        other => panic!("{name} is not boolean: {other:?}"),
+    }
+}
+
+/// (S, T_B, T_C, T_D) of the EN 1998-1 Type 1 spectrum (Table 3.2), written out for the tests.
+pub fn ec8_type1_shape(ground: &str) -> (f64, f64, f64, f64) {
+    match ground {
+        "A" => (1.0, 0.15, 0.4, 2.0),
+        "B" => (1.2, 0.15, 0.5, 2.0),
+        "C" => (1.15, 0.20, 0.6, 2.0),
+        "D" => (1.35, 0.20, 0.8, 2.0),
+        "E" => (1.4, 0.15, 0.5, 2.0),
+        other => panic!("ground type {other}"),
+    }
+}
+
+/// EN 1998-1 eq 3.2–3.5 and 3.7 with damping correction η: S_De in a_g's length unit — an
+/// independent reference for the design crate's spectra.
+pub fn ec8_type1_displacement(t: f64, ag: f64, ground: &str, eta: f64) -> f64 {
+    let (s, tb, tc, td) = ec8_type1_shape(ground);
+    let se = if t <= tb {
+        ag * s * (1.0 + t / tb * (2.5 * eta - 1.0))
+    } else if t <= tc {
+        ag * s * eta * 2.5
+    } else if t <= td {
+        ag * s * eta * 2.5 * tc / t
+    } else {
+        ag * s * eta * 2.5 * tc * td / (t * t)
+    };
+    se * (t / (2.0 * std::f64::consts::PI)).powi(2)
+}

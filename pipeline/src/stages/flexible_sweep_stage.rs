@@ -376,7 +376,7 @@ pub fn summary_section(sweeps: &[FlexibleSweep], out: &Path, md: &mut String) ->
             sweep.name,
             sweep.p(),
             sweep.model.alpha_rad.unwrap_or(sweep.model.alpha_deg.to_radians()),
-            sweep.model.damping.unwrap_or(0.0),
+            sweep.model.damping.unwrap_or(crate::structures::FLEXIBLE_DEFAULT_DAMPING),
             grid[0],
             grid[grid.len() - 1],
             grid.len()

@@ -48,6 +48,17 @@ fn records() -> Vec<(f64, f64, f64)> {
         .collect()
 }
 
+/// The scale-1 cloud (t_uni, DCR) of records `(A, T, DCR)` and its fit.
+fn cloud_of(recs: &[(f64, f64, f64)]) -> (Vec<CloudPoint>, CloudFit) {
+    let cloud: Vec<CloudPoint> = recs
+        .iter()
+        .enumerate()
+        .map(|(i, &(a, t, d))| CloudPoint { record: i, im: t_uni(a, t, 1.0), dcr: d })
+        .collect();
+    let fit = CloudFit::from_points(&cloud).unwrap();
+    (cloud, fit)
+}
+
 fn settings() -> CloudToIdaSettings {
     // every record in the box: the test is about the IM, not the selection
     CloudToIdaSettings::default()
@@ -61,12 +72,7 @@ fn settings() -> CloudToIdaSettings {
 fn estimates_are_the_im_of_the_record_scaled_to_dcr_1() {
     let recs = records();
     let k = 1.4;
-    let cloud: Vec<CloudPoint> = recs
-        .iter()
-        .enumerate()
-        .map(|(i, &(a, t, d))| CloudPoint { record: i, im: t_uni(a, t, 1.0), dcr: d })
-        .collect();
-    let fit = CloudFit::from_points(&cloud).unwrap();
+    let (cloud, fit) = cloud_of(&recs);
     let s = settings();
     let mut calls = vec![0u32; recs.len()];
     let mut rerun = RerunWithIm {
@@ -113,12 +119,7 @@ fn estimates_are_the_im_of_the_record_scaled_to_dcr_1() {
 fn zero_im_at_the_scaled_record_is_an_exclusion_with_its_value() {
     // record 0's DCR = 1 is reached at a scale where its pulse no longer exceeds a_up
     let recs = [(1.2, 1.0, 2.0), (1.5, 0.5, 0.3), (1.8, 0.6, 0.5), (2.0, 1.2, 1.05), (2.5, 0.8, 1.0), (3.0, 1.0, 1.3), (4.0, 1.5, 2.5)];
-    let cloud: Vec<CloudPoint> = recs
-        .iter()
-        .enumerate()
-        .map(|(i, &(a, t, d))| CloudPoint { record: i, im: t_uni(a, t, 1.0), dcr: d })
-        .collect();
-    let fit = CloudFit::from_points(&cloud).unwrap();
+    let (cloud, fit) = cloud_of(&recs);
     let s = CloudToIdaSettings::default().with_min_records(1).unwrap().with_max_scale(3.0).unwrap().with_box_factors(50.0, 50.0).unwrap();
     let mut rerun = RerunWithIm {
         dcr: |i: usize, scale: f64| RerunOutcome::Dcr(recs[i].2 * scale),
