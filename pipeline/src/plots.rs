@@ -22,7 +22,9 @@ fn token(s: &str) -> String {
     s.replace(">=", "_ge_").chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' || c == '.' { c } else { '_' }).collect()
 }
 
-fn write_if_changed(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+/// Write `bytes` to `path` atomically unless the file already holds exactly them (plots are
+/// redrawn only when their bytes change).
+pub(crate) fn write_if_changed(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
     if std::fs::read(path).ok().as_deref() != Some(bytes) {
         rockfrag_outputs::write_atomic(path, bytes)?;
     }

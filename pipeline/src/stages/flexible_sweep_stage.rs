@@ -320,10 +320,7 @@ pub fn write_plots(out: &Path) -> anyhow::Result<usize> {
         }
         let stem = format!("flexible_{}_{}", token(sweep), token(record));
         for (ext, bytes) in [("svg", plot.to_svg()?.into_bytes()), ("png", plot.to_png()?)] {
-            let path = dir.join(format!("{stem}.{ext}"));
-            if std::fs::read(&path).ok().as_deref() != Some(bytes.as_slice()) {
-                rockfrag_outputs::write_atomic(&path, &bytes)?;
-            }
+            crate::plots::write_if_changed(&dir.join(format!("{stem}.{ext}")), &bytes)?;
             written += 1;
         }
     }

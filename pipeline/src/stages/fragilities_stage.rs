@@ -249,7 +249,7 @@ fn limit_state(
     let (mut rows, mut ida, mut capacities) = (Vec::new(), Vec::new(), Vec::new());
     let built = subject.build(index)?;
     let name = ls.name();
-    let dcr = |r: &Run| r.edps.get(ls.edp.as_str()).copied().unwrap_or(f64::NAN) / ls.capacity;
+    let dcr = |r: &Run| dcr_of(ls, r);
     // plain cloud fragilities
     for (im, unit) in subject.cloud_ims() {
         let mut out = row(subject.name(), c, &name, im, unit, "cloud");
@@ -267,11 +267,7 @@ fn limit_state(
         rows.push(out);
     }
     // cloud-to-IDA with real reruns, one fragility per IM of the limit state
-    let default_im = match subject {
-        Subject::Analytical { .. } => "pga_g",
-        Subject::Wall { .. } => "sa_t1_g",
-    };
-    for im in ls.cloud_to_ida_ims(default_im) {
+    for im in ls.cloud_to_ida_ims() {
         let (r, p, k) = cloud_to_ida_of(subject, index, &built, c, group, ls, im, selected, inputs, cache)?;
         rows.push(r);
         ida.extend(p);
@@ -280,13 +276,9 @@ fn limit_state(
     Ok((rows, ida, capacities))
 }
 
-/// Unit of a cloud-to-IDA IM.
-fn im_unit(im: &str) -> &'static str {
-    match im {
-        "pgv_m_s" => "m/s",
-        "t_uni_s" => "s",
-        _ => "g",
-    }
+/// The critical demand-to-capacity ratio EDP/capacity of a run (eq 7.54).
+fn dcr_of(ls: &LimitState, r: &Run) -> f64 {
+    r.edps.get(ls.edp.as_str()).copied().unwrap_or(f64::NAN) / ls.capacity
 }
 
 /// The cloud-to-IDA fragility of one limit state with IM `im`, its reruns and IM(DCR = 1)
@@ -308,8 +300,9 @@ fn cloud_to_ida_of(
 ) -> anyhow::Result<(FragilityRow, Vec<IdaPointRow>, Vec<IdaCapacityRow>)> {
     let (mut ida, mut capacities) = (Vec::new(), Vec::new());
     let name = ls.name();
-    let dcr = |r: &Run| r.edps.get(ls.edp.as_str()).copied().unwrap_or(f64::NAN) / ls.capacity;
-    let unit = im_unit(im);
+    let dcr = |r: &Run| dcr_of(ls, r);
+    let model = group.first().map_or("", |r| r.model.as_str());
+    let unit = super::demand_models_stage::ims_of(model).iter().find(|(name, _)| *name == im).map_or("g", |(_, u)| *u);
     let mut out = row(subject.name(), c, &name, im, unit, "cloud_to_ida");
     let points: Vec<CloudPoint> = group
         .iter()
@@ -330,12 +323,12 @@ fn cloud_to_ida_of(
         failure.borrow_mut().get_or_insert(e);
         message
     };
+    let selected_of = |i: usize| -> anyhow::Result<&SelectedRecord> {
+        let id = group[i].record_id.as_str();
+        selected.get(id).copied().ok_or_else(|| anyhow::anyhow!("record `{id}` not selected"))
+    };
     let rerun = |i: usize, scale: f64| -> RerunOutcome {
-        let run = group[i];
-        let result = selected
-            .get(run.record_id.as_str())
-            .ok_or_else(|| anyhow::anyhow!("record `{}` not selected", run.record_id))
-            .and_then(|sel| subject.rerun(index, built, sel, &run.record_id, inputs, cache, scale));
+        let result = selected_of(i).and_then(|sel| subject.rerun(index, built, sel, &group[i].record_id, inputs, cache, scale));
         match result {
             Ok(r) => r.outcome(ls),
             Err(e) => RerunOutcome::NotConverged(fail(e)),
@@ -346,11 +339,7 @@ fn cloud_to_ida_of(
         ("t_uni_s", Subject::Analytical { .. }, Built::Analytical(model)) => {
             let threshold = model.uplift_threshold();
             let scaled_t_uni = |i: usize, scale: f64| -> f64 {
-                let run = group[i];
-                let value = selected
-                    .get(run.record_id.as_str())
-                    .ok_or_else(|| anyhow::anyhow!("record `{}` not selected", run.record_id))
-                    .and_then(|sel| super::responses_stage::t_uni(inputs[sel.input].record()?, scale, threshold));
+                let value = selected_of(i).and_then(|sel| super::responses_stage::t_uni(inputs[sel.input].record()?, scale, threshold));
                 value.unwrap_or_else(|e| {
                     fail(e);
                     f64::NAN

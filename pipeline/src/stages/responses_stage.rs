@@ -99,10 +99,11 @@ impl LimitState {
         })
     }
 
-    /// The cloud-to-IDA IMs: [`LimitState::im`], or `default` when none is given.
-    pub fn cloud_to_ida_ims<'a>(&'a self, default: &'a str) -> Vec<&'a str> {
+    /// The cloud-to-IDA IMs: [`LimitState::im`], or `pga_g` when none is given (a wall's limit
+    /// states always name theirs: `WallEntry::resolve` fills its default).
+    pub fn cloud_to_ida_ims(&self) -> Vec<&str> {
         if self.im.is_empty() {
-            vec![default]
+            vec!["pga_g"]
         } else {
             self.im.iter().map(String::as_str).collect()
         }

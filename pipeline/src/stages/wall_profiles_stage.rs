@@ -509,10 +509,7 @@ pub fn write_plots(out: &std::path::Path, dir: &std::path::Path) -> anyhow::Resu
             };
             let name = format!("profile_{st}_{stem}");
             for (ext, bytes) in [("svg", plot.to_svg()?.into_bytes()), ("png", plot.to_png()?)] {
-                let file = dir.join(format!("{name}.{ext}"));
-                if std::fs::read(&file).ok().as_deref() != Some(&bytes[..]) {
-                    rockfrag_outputs::write_atomic(&file, &bytes)?;
-                }
+                crate::plots::write_if_changed(&dir.join(format!("{name}.{ext}")), &bytes)?;
                 written += 1;
             }
         }
