@@ -12,12 +12,12 @@ fn one_and_two_threads_give_identical_bytes() {
         assert!(o.status.success(), "{:?}", text(&o));
     }
     let reference = published(&dirs[0]);
-    // every table the manifest lists, plus manifest.json and summary.md (counted from the
-    // manifest so that a stage added to the default study does not need this number edited)
+    // every table the manifest lists, plus manifest.json, summary.md and report.html (counted
+    // from the manifest so that a stage added to the default study does not need this number edited)
     let manifest: serde_json::Value = serde_json::from_slice(&std::fs::read(dirs[0].join("manifest.json")).unwrap()).unwrap();
     let tables = manifest["tables"].as_array().unwrap().len();
     assert!(tables >= 12, "{tables} tables");
-    assert_eq!(reference.len(), tables + 2, "tables + manifest + summary.md");
+    assert_eq!(reference.len(), tables + 3, "tables + manifest + summary.md + report.html");
     assert!(reference.iter().any(|(n, _)| n == "flexible_responses.parquet"));
     for dir in &dirs[1..] {
         let other = published(dir);

@@ -18,6 +18,8 @@
 //!   model) CSVs, and OpenQuake NRML 0.5 continuous fragility models (median θ, β converted to
 //!   the IM's mean and standard deviation); [`plots`] also draws cloud and fragility plots as
 //!   SVG and PNG.
+//! * [`report`] — `report.html`, one self-contained page of a run: the study, the tables that
+//!   matter (sortable), every plot and `summary.md`.
 //!
 //! ## Invariants
 //! * Determinism: the same table gives the same bytes (fixed writer properties, a fixed
@@ -39,6 +41,7 @@ mod xml;
 pub mod tables;
 pub mod plots;
 pub mod exports;
+pub mod report;
 
 pub use atomic::{write_atomic, write_atomic_with};
 pub use error::OutputError;

@@ -144,6 +144,7 @@ fn tables() -> Vec<Table> {
         rockfrag_outputs::tables::ida_points::ida_points_table(&[]),
         rockfrag_outputs::tables::ida_capacities::ida_capacities_table(&[]),
         rockfrag_outputs::tables::msa_stripes::msa_stripes_table(&[]),
+        rockfrag_outputs::tables::stripe_demands::stripe_demands_table(&[]),
         rockfrag_outputs::tables::fragility_comparison::fragility_comparison_table(&[]),
         rockfrag_outputs::tables::vulnerability::vulnerability_table(&[]),
         rockfrag_outputs::tables::hazard_results::hazard_results_table(&[]),
@@ -164,7 +165,7 @@ fn every_table_column_type_and_unit_is_documented() {
     let readme = readme();
     let built = tables();
     let names: Vec<&str> = built.iter().map(|t| t.name.as_str()).collect();
-    assert_eq!(names, ["records", "intensity_measures", "spectra", "rejected_records", "missing_records", "responses", "history", "sweep", "demand_models", "fragilities", "ida_points", "ida_capacities", "msa_stripes", "fragility_comparison", "vulnerability", "hazard_results", "demand_hazard", "annual_losses", "wall_responses", "wall_storey_peaks", "flexible_responses", "wall_selection", "wall_profile_records", "wall_profiles"]);
+    assert_eq!(names, ["records", "intensity_measures", "spectra", "rejected_records", "missing_records", "responses", "history", "sweep", "demand_models", "fragilities", "ida_points", "ida_capacities", "msa_stripes", "stripe_demands", "fragility_comparison", "vulnerability", "hazard_results", "demand_hazard", "annual_losses", "wall_responses", "wall_storey_peaks", "flexible_responses", "wall_selection", "wall_profile_records", "wall_profiles"]);
     for table in &built {
         let file = format!("{}.parquet", table.name);
         let docs = documented(&readme, &file);

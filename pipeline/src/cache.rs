@@ -7,10 +7,12 @@ use anyhow::Context;
 use serde::{de::DeserializeOwned, Serialize};
 use std::path::{Path, PathBuf};
 
-/// Handle to a cache directory.
+/// Handle to a cache directory, and the share of its units this process computes (all of
+/// them, unless the process is a shard of a wave: see [`crate::shard`]).
 #[derive(Debug, Clone)]
 pub struct Cache {
     root: PathBuf,
+    share: Option<crate::shard::Share>,
 }
 
 impl Cache {
@@ -18,7 +20,28 @@ impl Cache {
     pub fn in_output_dir(out: &Path) -> Cache {
         Cache {
             root: out.join(".rockfrag").join("cache"),
+            share: None,
         }
+    }
+
+    /// The same cache, computing only `share`'s units.
+    pub fn with_share(self, share: crate::shard::Share) -> Cache {
+        Cache { share: Some(share), ..self }
+    }
+
+    /// The share of units this process computes (`None`: every unit).
+    pub fn share(&self) -> Option<&crate::shard::Share> {
+        self.share.as_ref()
+    }
+
+    /// Number of entries of `stage` (for `rockfrag status`).
+    pub fn count(&self, stage: &str) -> usize {
+        let Ok(shards) = std::fs::read_dir(self.root.join(stage)) else { return 0 };
+        shards
+            .flatten()
+            .filter_map(|d| std::fs::read_dir(d.path()).ok())
+            .map(|entries| entries.flatten().filter(|e| e.path().extension().is_some_and(|x| x == "json")).count())
+            .sum()
     }
 
     fn entry(&self, stage: &str, key: &str) -> PathBuf {

@@ -260,6 +260,224 @@ fn analytical_demands(from: &Path, pga: &HashMap<String, f64>) -> anyhow::Result
     Ok(out)
 }
 
+/// One run of a record scaled to an IM level (`stripe_demands` rows of one record).
+struct LevelRun {
+    record_id: String,
+    status: String,
+    status_detail: String,
+    overturned: bool,
+    /// (drift, floor acceleration) of storeys 1..n.
+    storeys: Vec<(f64, f64)>,
+    roof: f64,
+    pga: f64,
+    sa: f64,
+}
+
+/// The runs of one structure × configuration × IM × level (one demand file).
+struct LevelSamples {
+    structure: String,
+    configuration: String,
+    model: String,
+    kind: String,
+    im: String,
+    im_unit: String,
+    level: f64,
+    return_period_yr: f64,
+    mafe: f64,
+    record_set: String,
+    n_storeys: usize,
+    t1: f64,
+    runs: Vec<LevelRun>,
+}
+
+/// The samples of `stripe_demands.parquet` by level, in table order (`None`: a run folder made
+/// before the table existed).
+fn level_samples(from: &Path) -> anyhow::Result<Option<Vec<LevelSamples>>> {
+    if !from.join("stripe_demands.parquet").is_file() {
+        return Ok(None);
+    }
+    let t = table(from, "stripe_demands")?;
+    let (s, c, model, kind, im, unit) = (string_column(&t, "structure")?, string_column(&t, "configuration")?, string_column(&t, "model")?, string_column(&t, "level_kind")?, string_column(&t, "im_name")?, string_column(&t, "im_unit")?);
+    let (set, record, status, detail) = (string_column(&t, "record_set")?, string_column(&t, "record_id")?, string_column(&t, "status")?, string_column(&t, "status_detail")?);
+    let (rp, mafe, level, n, storey) = (float_column(&t, "return_period_yr")?, float_column(&t, "mafe_per_yr")?, float_column(&t, "im_value")?, float_column(&t, "n_storeys")?, float_column(&t, "storey")?);
+    let (drift, accel, roof, pga, sa, t1) = (float_column(&t, "interstorey_drift")?, float_column(&t, "floor_acceleration_g")?, float_column(&t, "peak_roof_drift")?, float_column(&t, "pga_g")?, float_column(&t, "sa_t1_g")?, float_column(&t, "t1_s")?);
+    let overturned = bool_column(&t, "overturned")?;
+    let mut out: Vec<LevelSamples> = Vec::new();
+    let mut index: HashMap<(String, String, String, String, u64, u64), usize> = HashMap::new();
+    for k in 0..t.num_rows() {
+        let key = (s[k].clone(), c[k].clone(), im[k].clone(), kind[k].clone(), rp[k].to_bits(), level[k].to_bits());
+        let g = *index.entry(key).or_insert_with(|| {
+            out.push(LevelSamples {
+                structure: s[k].clone(),
+                configuration: c[k].clone(),
+                model: model[k].clone(),
+                kind: kind[k].clone(),
+                im: im[k].clone(),
+                im_unit: unit[k].clone(),
+                level: level[k],
+                return_period_yr: rp[k],
+                mafe: mafe[k],
+                record_set: set[k].clone(),
+                n_storeys: n[k] as usize,
+                t1: t1[k],
+                runs: Vec::new(),
+            });
+            out.len() - 1
+        });
+        let samples = &mut out[g];
+        // a run's storey rows are consecutive
+        if samples.runs.last().is_none_or(|r| r.record_id != record[k]) {
+            samples.runs.push(LevelRun {
+                record_id: record[k].clone(),
+                status: status[k].clone(),
+                status_detail: detail[k].clone(),
+                overturned: overturned[k],
+                storeys: vec![(f64::NAN, f64::NAN); samples.n_storeys],
+                roof: roof[k],
+                pga: pga[k],
+                sa: sa[k],
+            });
+        }
+        if let Some(run) = samples.runs.last_mut() {
+            if let Some(slot) = (storey[k] as usize).checked_sub(1).and_then(|j| run.storeys.get_mut(j)) {
+                *slot = (drift[k], accel[k]);
+            }
+        }
+    }
+    Ok(Some(out))
+}
+
+/// A level as a file-name token with `decimals` decimals (`0.3` → `0p300`).
+fn level_token(x: f64, decimals: usize) -> String {
+    format!("{x:.decimals$}").replace('.', "p")
+}
+
+/// The demand files of the IM levels of `stripe_demands` (`demand_<structure>_<configuration>_
+/// <IM>_at_<level><unit>.csv`, with `_rp<T>yr` before `_at` for a return period) and their
+/// metadata file `demand_levels.json`; levels without an exportable run go to `skipped`.
+fn level_demand_files(from: &Path, periods: &HashMap<String, f64>, skipped: &mut Vec<String>) -> anyhow::Result<Vec<(String, String)>> {
+    let Some(levels) = level_samples(from)? else {
+        skipped.push("no stripe_demands.parquet in the run folder (a run made before it existed): no demand files per IM level".to_owned());
+        return Ok(Vec::new());
+    };
+    // (stem without the level, level, demand type, unit, samples, kept runs, columns)
+    let mut made = Vec::new();
+    for l in &levels {
+        let what = format!("{} / {} / {} at {} {}", l.structure, l.configuration, l.im, l.level, l.im_unit);
+        let t1 = if l.t1.is_finite() { Some(l.t1) } else { periods.get(&l.structure).copied() };
+        let Some((demand_type, unit)) = pelicun_im(&l.im, t1) else {
+            skipped.push(format!("{what}: IM `{}` has no pelicun demand type (no level demand file)", l.im));
+            continue;
+        };
+        let columns_of: Vec<DemandColumn> = match l.model.as_str() {
+            "fibre_wall" => {
+                let mut cols: Vec<DemandColumn> = (1..=l.n_storeys).map(|k| demand_column("PID", k as u32, "rad")).collect();
+                cols.extend((0..=l.n_storeys).map(|k| demand_column("PFA", k as u32, "g")));
+                cols.push(demand_column("PRD", 1, "rad"));
+                cols.push(demand_column("PGA", 0, "g"));
+                cols.push(demand_column(&format!("SA_{}", period_label(l.t1)), 0, "g"));
+                cols
+            }
+            "post_tensioned_wall" => vec![demand_column("PID", 1, "rad"), demand_column("PFA", 1, "g"), demand_column("PGA", 0, "g")],
+            other => {
+                skipped.push(format!("{what}: model `{other}` has no storey demand (no level demand file)"));
+                continue;
+            }
+        };
+        let mut columns = columns_of;
+        let mut runs = Vec::new();
+        // as the scale-1 files: completed runs only (a failed or overturned run has no peaks)
+        for r in l.runs.iter().filter(|r| r.status == "completed" && !r.overturned) {
+            let values: Vec<f64> = if l.model == "fibre_wall" {
+                let n = l.n_storeys;
+                let mut v: Vec<f64> = r.storeys.iter().map(|s| s.0).collect();
+                v.push(r.pga);
+                v.extend(r.storeys.iter().map(|s| s.1));
+                v.extend([r.roof, r.pga, r.sa]);
+                debug_assert_eq!(v.len(), 2 * n + 4);
+                v
+            } else {
+                vec![r.storeys.first().map_or(f64::NAN, |s| s.0), r.storeys.first().map_or(f64::NAN, |s| s.1), r.pga]
+            };
+            runs.push(r.record_id.clone());
+            for (col, v) in columns.iter_mut().zip(values) {
+                col.values.push(v);
+            }
+        }
+        if runs.is_empty() {
+            skipped.push(format!("{what}: no completed run (no level demand file)"));
+            continue;
+        }
+        let code = demand_type.replace('|', "_");
+        let stem = if l.kind == "return_period" {
+            let rp = l.return_period_yr.to_string().replace('.', "p");
+            format!("demand_{}_{}_{code}_rp{rp}yr_at_", l.structure, l.configuration)
+        } else {
+            format!("demand_{}_{}_{code}_at_", l.structure, l.configuration)
+        };
+        made.push((stem, unit.to_owned(), demand_type, l, runs, columns));
+    }
+    // the fewest decimals (≥ 3) that keep every file name distinct
+    let decimals = (3..=12)
+        .find(|&d| {
+            let names: BTreeSet<String> = made.iter().map(|m| format!("{}{}{}", m.0, level_token(m.3.level, d), m.1)).collect();
+            names.len() == made.len()
+        })
+        .unwrap_or(17);
+    let mut files = Vec::new();
+    let mut entries = Vec::new();
+    for (stem, unit_token, demand_type, l, runs, columns) in &made {
+        let name = format!("{stem}{}{unit_token}.csv", level_token(l.level, decimals));
+        let text = pelicun_demand_csv(1, runs, columns).with_context(|| format!("pelicun demands of {} / {} at {} = {}", l.structure, l.configuration, l.im, l.level))?;
+        let excluded: Vec<serde_json::Value> = l
+            .runs
+            .iter()
+            .filter(|r| !(r.status == "completed" && !r.overturned))
+            .map(|r| serde_json::json!({ "record_id": r.record_id, "status": r.status, "status_detail": r.status_detail, "overturned": r.overturned }))
+            .collect();
+        let return_period = l.kind == "return_period";
+        let samples = if return_period {
+            format!(
+                "each record of `{}` scaled in amplitude to {} = {} {} (scale = level / the record's {} at scale 1), the IM level with mean annual frequency of exceedance 1/T = {} /yr on the study hazard curve (piecewise log-log interpolation), and rerun through the model",
+                l.record_set, l.im, l.level, l.im_unit, l.im, l.mafe
+            )
+        } else {
+            format!("each record of `{}` scaled in amplitude to the MSA stripe {} = {} {} (scale = level / the record's {} at scale 1) and run through the model (the runs of the multiple-stripe analysis)", l.record_set, l.im, l.level, l.im_unit, l.im)
+        };
+        entries.push(serde_json::json!({
+            "file": name,
+            "structure": l.structure,
+            "configuration": l.configuration,
+            "model": l.model,
+            "level_kind": l.kind,
+            "im_name": l.im,
+            "im_unit": l.im_unit,
+            "im_demand_type": demand_type,
+            "im_level": l.level,
+            "return_period_yr": return_period.then_some(l.return_period_yr),
+            "mafe_per_yr": return_period.then_some(l.mafe),
+            "record_set": l.record_set,
+            "n_records": runs.len(),
+            "n_runs": l.runs.len(),
+            "excluded": excluded,
+            "samples": samples,
+        }));
+        files.push((name, text));
+    }
+    if !files.is_empty() {
+        let meta = serde_json::json!({
+            "description": "rockfrag demand samples at intensity levels: one pelicun demand file per structure, configuration, IM and level (multiple-stripe analysis stripes and, with a hazard curve, the IM level of each study return period)",
+            "source": "stripe_demands.parquet",
+            "exclusion": "as the scale-1 demand files: only runs that completed (and did not overturn) are samples; the others are listed under `excluded` with their status",
+            "return_period_level": "the IM at which the hazard curve's mean annual frequency of exceedance is 1/T, on the curve's piecewise log-log interpolation (no extrapolation: a return period outside the curve has no file)",
+            "rockfrag_version": env!("CARGO_PKG_VERSION"),
+            "files": entries,
+        });
+        files.push(("demand_levels.json".to_owned(), format!("{}\n", serde_json::to_string_pretty(&meta)?)));
+    }
+    Ok(files)
+}
+
 /// Default `Theta_1` of the EDP-based storey components (`--capacity-dispersion`): β = 0.4, a
 /// typical dispersion of the FEMA P-58 non-structural component fragilities (FEMA P-58-1, 2018,
 /// §3.8). The study's limit states have a capacity but no capacity dispersion (β_modelling is
@@ -343,6 +561,8 @@ pub fn export_pelicun(from: &Path, to: &Path, capacity_dispersion: f64) -> anyho
         let text = pelicun_demand_csv(1, runs, columns).with_context(|| format!("pelicun demands of {s} / {c}"))?;
         files.push((format!("demand_{s}_{c}.csv"), text));
     }
+    // demand samples at IM levels: MSA stripes and return periods (`stripe_demands`)
+    files.extend(level_demand_files(from, &periods, &mut report.skipped)?);
     let mut components = Vec::new();
     // EDP-based storey components: one per structure and limit state, at every storey
     let with_demands: BTreeSet<String> = demands.keys().map(|(s, _)| s.clone()).collect();

@@ -33,8 +33,10 @@
 
 pub mod archetypes;
 pub mod bench;
+pub mod bench_sharding;
 pub mod cache;
 pub mod export;
+pub mod frames;
 pub mod design;
 pub mod hash;
 pub mod inputs;
@@ -44,8 +46,12 @@ pub mod plots;
 pub mod plot_command;
 pub mod progress;
 pub mod pushover;
+pub mod query;
+pub mod report;
 pub mod run;
 pub mod schemas;
+pub mod shard;
+pub mod slurm;
 pub mod stages;
 pub mod simulate;
 pub mod state;

@@ -60,6 +60,53 @@ enum Command {
         /// except that the `[fragility_methods]` (MSA, IDA, ...) also run on at most N records.
         #[arg(long, value_name = "N")]
         wall_records: Option<usize>,
+        /// Compute only shard K of N of one wave's units into the cache under --out (e.g. one
+        /// task of a Slurm array job; see `rockfrag slurm`). The tables are written by a plain
+        /// `rockfrag run` after the last wave.
+        #[arg(long, value_name = "K/N", requires = "wave")]
+        shard: Option<String>,
+        /// The wave of --shard: 0 = per-record model runs, 1 = reruns of the fragility methods
+        /// and wall-profile runs (needs wave 0 complete).
+        #[arg(long, value_name = "W", requires = "shard")]
+        wave: Option<u32>,
+    },
+    /// Write (and with --submit, submit) the Slurm array jobs that run a study on a cluster:
+    /// one array job per wave, each task one shard, chained with --dependency=afterok, then the
+    /// merge. Scripts and per-task logs go under OUT/slurm/.
+    Slurm {
+        /// Study file (TOML; default: the built-in study).
+        #[arg(long)]
+        study: Option<PathBuf>,
+        /// Output directory, on a filesystem every node shares.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Array tasks (shards) per wave.
+        #[arg(long, value_name = "N")]
+        tasks: usize,
+        /// As `run --wall-records N`.
+        #[arg(long, value_name = "N")]
+        wall_records: Option<usize>,
+        /// #SBATCH --partition.
+        #[arg(long)]
+        partition: Option<String>,
+        /// #SBATCH --time (e.g. 02:00:00).
+        #[arg(long)]
+        time: Option<String>,
+        /// #SBATCH --cpus-per-task (also each task's --jobs).
+        #[arg(long)]
+        cpus_per_task: Option<usize>,
+        /// #SBATCH --account.
+        #[arg(long)]
+        account: Option<String>,
+        /// Any other #SBATCH option, passed through (repeatable), e.g. --sbatch=--mem=4G.
+        #[arg(long, value_name = "OPTION", allow_hyphen_values = true)]
+        sbatch: Vec<String>,
+        /// Submit the jobs with sbatch (default: only write the scripts).
+        #[arg(long, conflicts_with = "dry_run")]
+        submit: bool,
+        /// Print the scripts; write and submit nothing.
+        #[arg(long)]
+        dry_run: bool,
     },
     /// Show whether each stage is fresh, and why not.
     Status {
@@ -200,6 +247,28 @@ enum Command {
         #[arg(long, default_value_t = rockfrag::export::DEFAULT_CAPACITY_DISPERSION)]
         capacity_dispersion: f64,
     },
+    /// SQL over a finished run's tables (polars SQL): every `<run>/*.parquet` is a table named
+    /// by its file stem, e.g. `SELECT * FROM fragilities WHERE structure = 'wall_3'`.
+    Query {
+        /// The SQL query.
+        sql: String,
+        /// Output folder of a finished `rockfrag run`.
+        #[arg(long, default_value = "out")]
+        run: PathBuf,
+        /// Write the result to this .csv or .parquet file (atomically) instead of printing it.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Print the result as CSV instead of a formatted table.
+        #[arg(long, conflicts_with = "out")]
+        csv: bool,
+    },
+    /// (Re)write `<OUT>/report.html` of a finished run: one self-contained page (no network) with
+    /// the study, the main tables (sortable), every plot and summary.md. `rockfrag run` writes it too.
+    Report {
+        /// Output folder of a finished `rockfrag run`.
+        #[arg(default_value = "out")]
+        out: PathBuf,
+    },
     /// Print a Parquet table written by rockfrag as CSV (header row, then a units row).
     Show {
         /// Parquet file.
@@ -227,6 +296,10 @@ enum Command {
         /// Skip the fibre walls' converged reference runs (dt = 1e-4 s; minutes) and their errors.
         #[arg(long)]
         no_reference: bool,
+        /// Only the sharding benchmark (issue 12): per-unit overhead on 10^5 synthetic units,
+        /// and wave-0 throughput with 1 and 2 shards of the study reduced to N wall records.
+        #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "2")]
+        sharding: Option<usize>,
     },
 }
 
@@ -283,13 +356,55 @@ fn real_main(cli: Cli) -> anyhow::Result<()> {
     }
     let progress = Progress::new(cli.quiet);
     match cli.command {
-        Command::Run { study, out, keep_going, wall_records } => {
+        Command::Run { study, out, keep_going, wall_records, shard, wave } => {
             let mut study = load_study(&study)?;
             if let Some(n) = wall_records {
                 study.limit_wall_records(n);
             }
-            let report = run(&study, &RunOptions { out: out.clone(), keep_going, progress })?;
-            print_report(&report, &out)?;
+            let share = match (shard, wave) {
+                (Some(k), Some(w)) => Some(rockfrag::shard::Share::parse(&k, w)?),
+                _ => None,
+            };
+            let report = run(&study, &RunOptions { out: out.clone(), keep_going, progress, share: share.clone() })?;
+            match share {
+                Some(s) => {
+                    let c = s.counts();
+                    eprintln!(
+                        "shard {}/{} of wave {}: {} unit(s) computed, {} cached, {} left to other shards{}",
+                        s.index,
+                        s.count,
+                        s.wave,
+                        c.computed,
+                        c.cached,
+                        c.left_to_others,
+                        if report.left_to_other_shards.is_empty() { String::new() } else { format!(" (stages {})", report.left_to_other_shards.join(", ")) }
+                    );
+                }
+                None => print_report(&report, &out)?,
+            }
+        }
+        Command::Slurm { study, out, tasks, wall_records, partition, time, cpus_per_task, account, sbatch, submit, dry_run } => {
+            let executable = std::env::current_exe().context("locating the rockfrag executable")?;
+            let options = rockfrag::slurm::SlurmOptions { study, out, tasks, wall_records, partition, time, cpus_per_task, account, sbatch, executable };
+            let scripts = options.scripts()?;
+            if dry_run {
+                for s in &scripts {
+                    outln!("# ---- {} ----\n{}", s.name, s.text)?;
+                }
+            } else {
+                let paths = options.write(&scripts)?;
+                for p in &paths {
+                    eprintln!("wrote {}", p.display());
+                }
+                if submit {
+                    let ids = rockfrag::slurm::submit(&paths)?;
+                    for (s, id) in scripts.iter().zip(&ids) {
+                        outln!("{} {}", s.name.trim_end_matches(".sbatch"), id)?;
+                    }
+                } else {
+                    eprintln!("submit them in order with sbatch --dependency=afterok:<previous job id> --kill-on-invalid-dep=yes, or run `rockfrag slurm ... --submit`");
+                }
+            }
         }
         Command::Status { study, out, wall_records } => {
             let mut study = load_study(&study)?;
@@ -297,14 +412,18 @@ fn real_main(cli: Cli) -> anyhow::Result<()> {
                 study.limit_wall_records(n);
             }
             for s in rockfrag::status::status(&study, &out)? {
+                let units = s.units.map(|(done, all)| format!(" ({done}/{all} units cached, {} missing)", all - done)).unwrap_or_default();
                 if s.is_fresh() {
-                    outln!("{:<8} fresh", s.name)?;
+                    outln!("{:<8} fresh{units}", s.name)?;
                 } else {
-                    outln!("{:<8} stale", s.name)?;
+                    outln!("{:<8} stale{units}", s.name)?;
                     for r in &s.reasons {
                         outln!("         - {r}")?;
                     }
                 }
+            }
+            for line in rockfrag::status::shard_lines(&out) {
+                outln!("{line}")?;
             }
         }
         Command::Ims { paths, out, periods, damping, threshold_g, keep_going } => {
@@ -323,7 +442,7 @@ fn real_main(cli: Cli) -> anyhow::Result<()> {
                 t_uni.push(Threshold { name: threshold_name(g), rule: "fixed".to_owned(), threshold_g: g });
             }
             let study = Study::ad_hoc(paths, ImsParameters { t_uni, sa: Vec::new() }, SpectraParameters { periods_s, damping });
-            let report = run(&study, &RunOptions { out: out.clone(), keep_going, progress })?;
+            let report = run(&study, &RunOptions { out: out.clone(), keep_going, progress, share: None })?;
             print_report(&report, &out)?;
         }
         Command::Catalogue { records } => {
@@ -442,6 +561,18 @@ fn real_main(cli: Cli) -> anyhow::Result<()> {
         Command::Schemas => {
             out!("{}", rockfrag::schemas::SCHEMAS_MD)?;
         }
+        Command::Query { sql, run, out, csv } => {
+            let output = match (out, csv) {
+                (Some(path), _) => rockfrag::query::QueryOutput::File(path),
+                (None, true) => rockfrag::query::QueryOutput::Csv,
+                (None, false) => rockfrag::query::QueryOutput::Table,
+            };
+            out!("{}", rockfrag::query::run_query(&run, &sql, &output)?)?;
+        }
+        Command::Report { out } => {
+            let path = rockfrag::report::write_report(&out)?;
+            eprintln!("wrote {}", path.display());
+        }
         Command::Show { table } => {
             let t = rockfrag_outputs::read_table(&table)?;
             out!("{}", rockfrag_outputs::to_csv(&t))?;
@@ -450,8 +581,12 @@ fn real_main(cli: Cli) -> anyhow::Result<()> {
             let written = rockfrag::plot_command::plot_file(&file, out)?;
             outln!("plot -> {}", written.display())?;
         }
-        Command::Bench { repeats, fibre_only, no_reference } => {
+        Command::Bench { repeats, fibre_only, no_reference, sharding } => {
             outln!("rockfrag bench on {} thread(s)", rayon::current_num_threads())?;
+            if let Some(n) = sharding {
+                out!("{}", rockfrag::bench_sharding::bench_sharding(n)?)?;
+                return Ok(());
+            }
             if !fibre_only {
                 for b in rockfrag::bench::bench(repeats)? {
                     outln!("{:<75} median {:>9.3} ms  min {:>9.3} ms  ({} units)", b.name, b.median.as_secs_f64() * 1e3, b.min.as_secs_f64() * 1e3, b.units)?;

@@ -19,7 +19,7 @@
 //!   records, the DDBD design values dashed (Figs 7.11–7.13, 7.17–7.20).
 //!
 //! Files are rewritten only when their bytes change, atomically.
-use crate::stages::demand_models_stage::{cloud_point, float_column, groups, string_column, Run};
+use crate::stages::demand_models_stage::{cloud_point, groups, Run};
 use crate::study::Study;
 use rockfrag_outputs::plots::{CloudPlot, FragilityCurve, FragilityPlot, PowerLawFit, ScatterSeries};
 use std::collections::BTreeMap;
@@ -46,10 +46,10 @@ pub fn write_plots(study: &Study, out: &Path, runs: &[Run]) -> anyhow::Result<us
     let capacity = crate::run::capacities_by_edp(&study.structures, &study.walls);
 
     // cloud plots, one per structure × EDP × IM
-    let dm = rockfrag_outputs::read_table(&out.join("demand_models.parquet"))?;
-    let (s, c, e, im, status) = (string_column(&dm, "structure")?, string_column(&dm, "configuration")?, string_column(&dm, "edp")?, string_column(&dm, "im_name")?, string_column(&dm, "status")?);
-    let (a, b, beta) = (float_column(&dm, "a")?, float_column(&dm, "b")?, float_column(&dm, "beta")?);
-    let im_unit = string_column(&dm, "im_unit")?;
+    let dm = crate::frames::read(out, "demand_models")?;
+    let (s, c, e, im, status) = (dm.strs("structure")?, dm.strs("configuration")?, dm.strs("edp")?, dm.strs("im_name")?, dm.strs("status")?);
+    let (a, b, beta) = (dm.f64s("a")?, dm.f64s("b")?, dm.f64s("beta")?);
+    let im_unit = dm.strs("im_unit")?;
     let grouped = groups(runs);
     let mut plots: BTreeMap<(String, String, String), CloudPlot> = BTreeMap::new();
     for k in 0..dm.num_rows() {
@@ -80,12 +80,12 @@ pub fn write_plots(study: &Study, out: &Path, runs: &[Run]) -> anyhow::Result<us
     }
 
     // fragility plots, one per structure × limit state × IM × method
-    let f = rockfrag_outputs::read_table(&out.join("fragilities.parquet"))?;
-    let (fs, fc, fl, fi, fm, fu) = (string_column(&f, "structure")?, string_column(&f, "configuration")?, string_column(&f, "limit_state")?, string_column(&f, "im_name")?, string_column(&f, "method")?, string_column(&f, "im_unit")?);
-    let (median, fbeta, fset) = (float_column(&f, "median")?, float_column(&f, "beta")?, string_column(&f, "record_set")?);
-    let caps = rockfrag_outputs::read_table(&out.join("ida_capacities.parquet"))?;
-    let (cs, cc, cl, ci, cx) = (string_column(&caps, "structure")?, string_column(&caps, "configuration")?, string_column(&caps, "limit_state")?, string_column(&caps, "im_name")?, float_column(&caps, "im_at_dcr1")?);
-    let (cm, cstat, cset) = (string_column(&caps, "method")?, string_column(&caps, "status")?, string_column(&caps, "record_set")?);
+    let f = crate::frames::read(out, "fragilities")?;
+    let (fs, fc, fl, fi, fm, fu) = (f.strs("structure")?, f.strs("configuration")?, f.strs("limit_state")?, f.strs("im_name")?, f.strs("method")?, f.strs("im_unit")?);
+    let (median, fbeta, fset) = (f.f64s("median")?, f.f64s("beta")?, f.strs("record_set")?);
+    let caps = crate::frames::read(out, "ida_capacities")?;
+    let (cs, cc, cl, ci, cx) = (caps.strs("structure")?, caps.strs("configuration")?, caps.strs("limit_state")?, caps.strs("im_name")?, caps.f64s("im_at_dcr1")?);
+    let (cm, cstat, cset) = (caps.strs("method")?, caps.strs("status")?, caps.strs("record_set")?);
     let mut fplots: BTreeMap<(String, String, String, String), FragilityPlot> = BTreeMap::new();
     for k in 0..f.num_rows() {
         // one plot per method with per-record data (the other methods are in the comparison plots)
@@ -148,28 +148,28 @@ fn ida_plots(out: &Path, dir: &Path) -> anyhow::Result<usize> {
     if !path.exists() {
         return Ok(0);
     }
-    let t = rockfrag_outputs::read_table(&path)?;
+    let t = crate::frames::read_file(&path)?;
     let (s, c, l, m, r, im, unit, outcome) = (
-        string_column(&t, "structure")?,
-        string_column(&t, "configuration")?,
-        string_column(&t, "limit_state")?,
-        string_column(&t, "method")?,
-        string_column(&t, "record_id")?,
-        string_column(&t, "im_name")?,
-        string_column(&t, "im_unit")?,
-        string_column(&t, "outcome")?,
+        t.strs("structure")?,
+        t.strs("configuration")?,
+        t.strs("limit_state")?,
+        t.strs("method")?,
+        t.strs("record_id")?,
+        t.strs("im_name")?,
+        t.strs("im_unit")?,
+        t.strs("outcome")?,
     );
-    let (x, dcr) = (float_column(&t, "im_value")?, float_column(&t, "dcr")?);
-    let caps = rockfrag_outputs::read_table(&out.join("ida_capacities.parquet"))?;
+    let (x, dcr) = (t.f64s("im_value")?, t.f64s("dcr")?);
+    let caps = crate::frames::read(out, "ida_capacities")?;
     let (cs, cc, cl, cm, ci, cr, cx, cstat) = (
-        string_column(&caps, "structure")?,
-        string_column(&caps, "configuration")?,
-        string_column(&caps, "limit_state")?,
-        string_column(&caps, "method")?,
-        string_column(&caps, "im_name")?,
-        string_column(&caps, "record_id")?,
-        float_column(&caps, "im_at_dcr1")?,
-        string_column(&caps, "status")?,
+        caps.strs("structure")?,
+        caps.strs("configuration")?,
+        caps.strs("limit_state")?,
+        caps.strs("method")?,
+        caps.strs("im_name")?,
+        caps.strs("record_id")?,
+        caps.f64s("im_at_dcr1")?,
+        caps.strs("status")?,
     );
     // (structure, configuration, limit state, im) → record → (points, collapsed)
     let mut plots: BTreeMap<(String, String, String, String), (String, BTreeMap<String, (Vec<(f64, f64)>, bool)>)> = BTreeMap::new();
@@ -224,17 +224,17 @@ fn comparison_plots(out: &Path, dir: &Path) -> anyhow::Result<usize> {
     if !path.exists() {
         return Ok(0);
     }
-    let t = rockfrag_outputs::read_table(&path)?;
+    let t = crate::frames::read_file(&path)?;
     let (s, c, l, im, unit, m, set) = (
-        string_column(&t, "structure")?,
-        string_column(&t, "configuration")?,
-        string_column(&t, "limit_state")?,
-        string_column(&t, "im_name")?,
-        string_column(&t, "im_unit")?,
-        string_column(&t, "method")?,
-        string_column(&t, "record_set")?,
+        t.strs("structure")?,
+        t.strs("configuration")?,
+        t.strs("limit_state")?,
+        t.strs("im_name")?,
+        t.strs("im_unit")?,
+        t.strs("method")?,
+        t.strs("record_set")?,
     );
-    let (median, beta) = (float_column(&t, "median")?, float_column(&t, "beta")?);
+    let (median, beta) = (t.f64s("median")?, t.f64s("beta")?);
     let mut plots: BTreeMap<(String, String, String), (String, Vec<ComparisonGroup>)> = BTreeMap::new();
     for k in 0..t.num_rows() {
         let (_, groups) = plots.entry((s[k].clone(), im[k].clone(), set[k].clone())).or_insert_with(|| (unit[k].clone(), Vec::new()));

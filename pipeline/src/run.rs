@@ -29,6 +29,22 @@ pub struct RunOptions {
     pub keep_going: bool,
     /// Progress policy.
     pub progress: Progress,
+    /// Compute only this shard's units of one wave (`rockfrag run --shard K/N --wave W`): the
+    /// tables go to the shard's scratch folder, only the cache under `out` is shared, and
+    /// nothing past the wave is computed (see [`crate::shard`]).
+    pub share: Option<crate::shard::Share>,
+}
+
+/// `Ok(None)` for a stage left incomplete because other shards own some of its units (its
+/// name goes to `left`), the stage's report otherwise.
+fn unless_left(r: anyhow::Result<StageReport>, name: &str, left: &mut Vec<String>) -> anyhow::Result<Option<StageReport>> {
+    match r {
+        Err(e) if e.chain().any(|c| c.is::<crate::shard::LeftToOtherShards>()) => {
+            left.push(name.to_owned());
+            Ok(None)
+        }
+        r => r.map(Some),
+    }
 }
 
 /// What a stage did in a run.
@@ -56,6 +72,8 @@ pub struct RunReport {
     pub missing: Vec<String>,
     /// Per stage.
     pub stages: Vec<StageReport>,
+    /// Stages a shard left incomplete because other shards own some of their units.
+    pub left_to_other_shards: Vec<String>,
 }
 
 /// Write the stage's tables unless its key and outputs are already current; then record the
@@ -201,7 +219,35 @@ fn run_per_record<S: PerRecordStage>(
 
 /// Run `study` into `options.out`.
 pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
-    let out = &options.out;
+    let Some(share) = &options.share else {
+        return run_into(study, options, &options.out, Cache::in_output_dir(&options.out));
+    };
+    // a shard: its marker says what it is doing, its tables go to its scratch folder
+    let started = std::time::Instant::now();
+    let mut marker = crate::shard::Marker::running(share);
+    marker.write(share, &options.out)?;
+    let cache = Cache::in_output_dir(&options.out).with_share(share.clone());
+    let result = run_into(study, options, &share.scratch_dir(&options.out), cache);
+    marker.counts = share.counts();
+    marker.seconds = Some(started.elapsed().as_secs_f64());
+    match &result {
+        Ok(report) => {
+            marker.state = crate::shard::MarkerState::Completed;
+            marker.stages_left = report.left_to_other_shards.clone();
+        }
+        Err(e) => {
+            marker.state = crate::shard::MarkerState::Failed;
+            marker.error = Some(format!("{e:#}"));
+        }
+    }
+    marker.write(share, &options.out)?;
+    result
+}
+
+/// Run `study`, writing tables into `out` and units into `cache`.
+fn run_into(study: &Study, options: &RunOptions, out: &Path, cache: Cache) -> anyhow::Result<RunReport> {
+    let share = options.share.as_ref();
+    let mut left = Vec::new();
     let catalogue = Catalogue::shipped()?;
     let loaded = load_study_inputs(&study.record_paths, study.selection.scale)?;
     let (missing, missing_rows): (Vec<String>, Vec<MissingRecordRow>) = loaded.missing.iter().map(missing_row).unzip();
@@ -219,7 +265,6 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
             study.record_paths.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
         );
     }
-    let cache = Cache::in_output_dir(out);
 
     // records: validate everything before writing anything
     let ingested = RecordsStage::run(&inputs, &cache);
@@ -286,17 +331,17 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
         .iter()
         .map(|s| PeriodColumn { name: s.name.clone(), period_s: s.period_s, damping: s.damping })
         .collect();
-    stages.push(run_per_record(&ims, &inputs, &records, out, &cache, &options.progress, &mut run_state, |selected, values| {
+    stages.extend(unless_left(run_per_record(&ims, &inputs, &records, out, &cache, &options.progress, &mut run_state, |selected, values| {
         let rows: Vec<ImRow> = selected
             .iter()
             .zip(values)
             .map(|(s, values)| ImRow { record_id: s.record_id.clone(), values })
             .collect();
         vec![intensity_measures_table(&rows, &thresholds, &periods)]
-    })?);
+    }), ImsStage::NAME, &mut left)?);
 
     let spectra = SpectraStage { params: study.spectra.clone() };
-    stages.push(run_per_record(&spectra, &inputs, &records, out, &cache, &options.progress, &mut run_state, |selected, values| {
+    stages.extend(unless_left(run_per_record(&spectra, &inputs, &records, out, &cache, &options.progress, &mut run_state, |selected, values| {
         let mut rows = Vec::new();
         for (s, v) in selected.iter().zip(values) {
             for i in 0..v.period_s.len() {
@@ -311,7 +356,7 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
             }
         }
         vec![spectra_table(&rows)]
-    })?);
+    }), SpectraStage::NAME, &mut left)?);
 
     // thesis study 4: flexible-oscillator sweeps (before the summary, which reports them)
     if let Some(state) = crate::stages::flexible_sweep_stage::plan(study, &records) {
@@ -321,30 +366,46 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
             let (tables, c) = fs::tables(study, &inputs, &records, &cache, &options.progress)?;
             counts = c;
             Ok(tables)
-        })?;
-        if wrote || fs::plot_files(out).iter().any(|f| !f.is_file()) {
-            fs::write_plots(out)?;
+        });
+        if let Some(report) = unless_left(wrote.map(|wrote| StageReport { name: fs::NAME, wrote, counts }), fs::NAME, &mut left)? {
+            if share.is_none() && (report.wrote || fs::plot_files(out).iter().any(|f| !f.is_file())) {
+                fs::write_plots(out)?;
+            }
+            stages.push(report);
         }
-        stages.push(StageReport { name: fs::NAME, wrote, counts });
     }
 
     if !study.structures.is_empty() || !study.walls.is_empty() {
-        let ims_state = run_state.stages.get(ImsStage::NAME).cloned().context("the ims stage state is missing")?;
+        // the ims stage's planned key (a shard of wave 0 may have left the stage unwritten)
+        let (_, ims_state) = plan::plan_per_record(&ims, &records);
         let plan = plan::plan_statistics(study, &records, &ims_state)?;
         let ctx = StageContext { study, inputs: &inputs, records: &records, out, cache: &cache, progress: &options.progress };
-        stages.push(run_responses(&ctx, &plan, &mut run_state)?);
-        stages.push(run_wall_responses(&ctx, &plan, &mut run_state)?);
+        stages.extend(unless_left(run_responses(&ctx, &plan, &mut run_state), ResponsesStage::NAME, &mut left)?);
+        stages.extend(unless_left(run_wall_responses(&ctx, &plan, &mut run_state), WallResponsesStage::NAME, &mut left)?);
+        if share.is_some_and(|s| s.wave == 0) {
+            return Ok(RunReport { inputs: inputs.len(), selected: records.selected.len(), rejected, missing, stages, left_to_other_shards: left });
+        }
+        if !left.is_empty() {
+            bail!("wave 0 is incomplete (units of {} are missing, owned by other shards): run wave 0 to the end first", left.join(", "));
+        }
         if let (Some(profiles), Some(state)) = (&study.wall_profiles, crate::stages::wall_profiles_stage::plan(study, &records)?) {
             let mut counts = ExecutionCounts::default();
             let wrote = write_stage(out, &mut run_state, crate::stages::wall_profiles_stage::NAME, state, || {
                 let (tables, c) = crate::stages::wall_profiles_stage::tables(study, profiles, &inputs, &records, &cache, &options.progress)?;
                 counts = c;
                 Ok(tables)
-            })?;
-            stages.push(StageReport { name: crate::stages::wall_profiles_stage::NAME, wrote, counts });
+            });
+            let report = wrote.map(|wrote| StageReport { name: crate::stages::wall_profiles_stage::NAME, wrote, counts });
+            stages.extend(unless_left(report, crate::stages::wall_profiles_stage::NAME, &mut left)?);
         }
         // both statistics stages read the same joined runs: load them at most once
         let mut runs = None;
+        if share.is_some() {
+            // wave 1 of a shard: this shard's record traces of the fragility methods, into the
+            // cache; the fits are the merge's
+            crate::stages::fragilities_stage::limit_states(study, joined_runs(out, &mut runs)?, &records, &inputs, &cache)?;
+            return Ok(RunReport { inputs: inputs.len(), selected: records.selected.len(), rejected, missing, stages, left_to_other_shards: left });
+        }
         stages.push(run_demand_models(&plan, out, &mut run_state, &mut runs)?);
         stages.push(run_fragilities(&ctx, &plan, &mut run_state, &mut runs)?);
         if let (Some(hazard), Some(state)) = (&study.hazard, &plan.hazard) {
@@ -359,12 +420,15 @@ pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
     }
 
     write_manifest(study, out, &inputs, &records, &run_state)?;
+    // report.html: the study, the tables that matter, every plot and summary.md on one page
+    crate::report::write_report(out)?;
     Ok(RunReport {
         inputs: inputs.len(),
         selected: records.selected.len(),
         rejected,
         missing,
         stages,
+        left_to_other_shards: left,
     })
 }
 
@@ -431,11 +495,8 @@ fn run_wall_responses(ctx: &StageContext<'_>, plan: &plan::StatisticsPlan, run_s
 /// `responses`, `wall_responses` and `intensity_measures` tables on first use.
 fn joined_runs<'a>(out: &Path, runs: &'a mut Option<Vec<Run>>) -> anyhow::Result<&'a [Run]> {
     if runs.is_none() {
-        let responses = rockfrag_outputs::read_table(&out.join("responses.parquet"))?;
-        let walls = rockfrag_outputs::read_table(&out.join("wall_responses.parquet"))?;
-        let ims = rockfrag_outputs::read_table(&out.join("intensity_measures.parquet"))?;
-        let mut all = crate::stages::demand_models_stage::runs(&responses, &ims)?;
-        all.extend(crate::stages::demand_models_stage::wall_runs(&walls, &ims)?);
+        let mut all = crate::stages::demand_models_stage::runs(out)?;
+        all.extend(crate::stages::demand_models_stage::wall_runs(out)?);
         *runs = Some(all);
     }
     Ok(runs.as_deref().unwrap_or_default())
@@ -466,6 +527,8 @@ pub fn fragilities_params(study: &Study) -> serde_json::Value {
         "mle": serde_json::to_value(rockfrag_fragility::MleSettings::default()).unwrap_or_default(),
         "fragility_methods": serde_json::to_value(&study.fragility_methods).unwrap_or_default(),
         "vulnerability": serde_json::to_value(&study.vulnerability).unwrap_or_default(),
+        // the return-period levels of `stripe_demands`
+        "hazard": serde_json::to_value(&study.hazard).unwrap_or_default(),
     })
 }
 
@@ -480,12 +543,14 @@ fn run_fragilities(ctx: &StageContext<'_>, plan: &plan::StatisticsPlan, run_stat
         let mut rows = fr::overturning(runs);
         let out = fr::limit_states(ctx.study, runs, ctx.records, ctx.inputs, ctx.cache)?;
         rows.extend(out.tables.fragilities);
+        let stripe_demands = crate::stages::stripe_demands::stripe_demands(ctx.study, runs, ctx.records, ctx.inputs, ctx.cache)?;
         computed = out.tables.points.len();
         Ok(vec![
             t::fragilities::fragilities_table(&rows),
             t::ida_points::ida_points_table(&out.tables.points),
             t::ida_capacities::ida_capacities_table(&out.tables.capacities),
             t::msa_stripes::msa_stripes_table(&out.tables.stripes),
+            t::stripe_demands::stripe_demands_table(&stripe_demands),
             t::fragility_comparison::fragility_comparison_table(&out.comparison),
             t::vulnerability::vulnerability_table(&out.vulnerability),
         ])
@@ -546,11 +611,10 @@ pub(crate) fn capacities_by_edp(structures: &[Structure], walls: &[crate::walls:
 /// the fragility's β_total and median_total (equal to the record-to-record values without
 /// modelling uncertainty).
 fn limit_state_hazard(hazard: &crate::study::Hazard, curve: &rockfrag_cloud::HazardCurve, out: &Path) -> anyhow::Result<Vec<rockfrag_outputs::tables::hazard_results::HazardResultRow>> {
-    use crate::stages::demand_models_stage::{float_column, string_column};
-    let t = rockfrag_outputs::read_table(&out.join("fragilities.parquet"))?;
-    let (s, c, l, m, im) = (string_column(&t, "structure")?, string_column(&t, "configuration")?, string_column(&t, "limit_state")?, string_column(&t, "method")?, string_column(&t, "im_name")?);
-    let (set, unit) = (string_column(&t, "record_set")?, string_column(&t, "im_unit")?);
-    let (median, beta) = (float_column(&t, "median_total")?, float_column(&t, "beta_total")?);
+    let t = crate::frames::read(out, "fragilities")?;
+    let (s, c, l, m, im) = (t.strs("structure")?, t.strs("configuration")?, t.strs("limit_state")?, t.strs("method")?, t.strs("im_name")?);
+    let (set, unit) = (t.strs("record_set")?, t.strs("im_unit")?);
+    let (median, beta) = (t.f64s("median_total")?, t.f64s("beta_total")?);
     let mut rows = Vec::new();
     for i in 0..t.num_rows() {
         if im[i] != hazard.im || !(median[i] > 0.0 && beta[i] > 0.0) {
@@ -577,10 +641,9 @@ fn limit_state_hazard(hazard: &crate::study::Hazard, curve: &rockfrag_cloud::Haz
 /// The average annual loss ratio of every `[[vulnerability]]` function on the curve's IM:
 /// ∫ E[L | IM] |dλ| with E[L | IM] from the damage states' fragilities (β_total, median_total).
 fn annual_losses(study: &Study, hazard: &crate::study::Hazard, curve: &rockfrag_cloud::HazardCurve, out: &Path) -> anyhow::Result<Vec<rockfrag_outputs::tables::hazard_results::AnnualLossRow>> {
-    use crate::stages::demand_models_stage::{float_column, string_column};
-    let t = rockfrag_outputs::read_table(&out.join("fragilities.parquet"))?;
-    let (s, c, l, m, im) = (string_column(&t, "structure")?, string_column(&t, "configuration")?, string_column(&t, "limit_state")?, string_column(&t, "method")?, string_column(&t, "im_name")?);
-    let (set, median, beta) = (string_column(&t, "record_set")?, float_column(&t, "median_total")?, float_column(&t, "beta_total")?);
+    let t = crate::frames::read(out, "fragilities")?;
+    let (s, c, l, m, im) = (t.strs("structure")?, t.strs("configuration")?, t.strs("limit_state")?, t.strs("method")?, t.strs("im_name")?);
+    let (set, median, beta) = (t.strs("record_set")?, t.f64s("median_total")?, t.f64s("beta_total")?);
     let mut rows = Vec::new();
     for v in study.vulnerability.iter().filter(|v| v.im == hazard.im) {
         let mut configurations: Vec<&str> = Vec::new();
@@ -620,10 +683,9 @@ fn demand_hazard(
     walls: &[crate::walls::WallStructure],
     out: &Path,
 ) -> anyhow::Result<Vec<rockfrag_outputs::tables::demand_hazard::DemandHazardRow>> {
-    use crate::stages::demand_models_stage::{float_column, string_column};
-    let t = rockfrag_outputs::read_table(&out.join("demand_models.parquet"))?;
-    let (s, c, e, im, status) = (string_column(&t, "structure")?, string_column(&t, "configuration")?, string_column(&t, "edp")?, string_column(&t, "im_name")?, string_column(&t, "status")?);
-    let (a, b, beta, r2) = (float_column(&t, "a")?, float_column(&t, "b")?, float_column(&t, "beta")?, float_column(&t, "r_squared")?);
+    let t = crate::frames::read(out, "demand_models")?;
+    let (s, c, e, im, status) = (t.strs("structure")?, t.strs("configuration")?, t.strs("edp")?, t.strs("im_name")?, t.strs("status")?);
+    let (a, b, beta, r2) = (t.f64s("a")?, t.f64s("b")?, t.f64s("beta")?, t.f64s("r_squared")?);
     let capacities = capacities_by_edp(structures, walls);
     let (lo, hi) = (curve.im()[0], curve.im()[curve.im().len() - 1]);
     let mut rows = Vec::new();

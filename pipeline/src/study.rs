@@ -153,6 +153,16 @@ struct SummaryEntry {
 struct HazardEntry {
     file: String,
     im: String,
+    #[serde(default = "default_return_periods")]
+    return_periods: Vec<f64>,
+}
+
+/// Default `[hazard] return_periods` (yr): 475 and 2475 years, the 10 % and 2 % in 50 years
+/// levels of common codes (EN 1998-1 §2.1; ASCE 7). The thesis gives none.
+pub const DEFAULT_RETURN_PERIODS_YR: [f64; 2] = [475.0, 2475.0];
+
+fn default_return_periods() -> Vec<f64> {
+    DEFAULT_RETURN_PERIODS_YR.to_vec()
 }
 
 /// A site hazard curve: mean annual frequency of exceedance (MAFE) against an IM.
@@ -164,6 +174,9 @@ pub struct Hazard {
     pub im_levels: Vec<f64>,
     /// MAFE at each level (1/yr).
     pub mafe: Vec<f64>,
+    /// Return periods (yr) at whose IM level (λ = 1/T, log-log interpolated) the records of the
+    /// `[fragility_methods]` structures are scaled for `stripe_demands` (`[hazard] return_periods`).
+    pub return_periods_yr: Vec<f64>,
 }
 
 /// Read a hazard-curve CSV (header `im,mafe`, one level per line); errors name file and line.
@@ -196,7 +209,7 @@ pub fn read_hazard_csv(path: &Path, im: &str) -> Result<Hazard, StudyError> {
         }
     }
     rockfrag_cloud::HazardCurve::new(levels.clone(), mafe.clone()).map_err(|e| StudyError::Invalid { path: shown, key: "hazard curve".to_owned(), message: e.to_string() })?;
-    Ok(Hazard { im: im.to_owned(), im_levels: levels, mafe })
+    Ok(Hazard { im: im.to_owned(), im_levels: levels, mafe, return_periods_yr: DEFAULT_RETURN_PERIODS_YR.to_vec() })
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -563,7 +576,14 @@ impl Study {
             walls.push(entry.resolve(&key, base, None).map_err(|(k, m)| invalid(&k, m))?);
         }
         let hazard = match &file.hazard {
-            Some(h) => Some(read_hazard_csv(&base.join(&h.file), &h.im)?),
+            Some(h) => {
+                if let Some(t) = h.return_periods.iter().find(|t| !(t.is_finite() && **t > 0.0)) {
+                    return Err(invalid("hazard.return_periods", format!("return periods must be finite and > 0 years; got {t}")));
+                }
+                let mut hazard = read_hazard_csv(&base.join(&h.file), &h.im)?;
+                hazard.return_periods_yr = h.return_periods.clone();
+                Some(hazard)
+            }
             None => None,
         };
         let wall_profiles = match &file.wall_profiles {

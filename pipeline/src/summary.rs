@@ -1,14 +1,14 @@
 //! `summary.md`: the study's fragility medians beside the published values the study lists
 //! (`[[thesis]]` entries), and the thesis' qualitative findings checked on this run's numbers.
-use crate::stages::demand_models_stage::{float_column, string_column};
+use crate::frames::Columns;
 use crate::study::Study;
 use std::fmt::Write;
 use std::path::Path;
 
 /// The method of each fragility row as printed: `method`, or `method [first_<n>]` for a row
 /// computed on a record subset (`fragilities.record_set`).
-fn method_labels(t: &rockfrag_outputs::Table) -> anyhow::Result<Vec<String>> {
-    let (m, set) = (string_column(t, "method")?, string_column(t, "record_set")?);
+fn method_labels(t: &impl Columns) -> anyhow::Result<Vec<String>> {
+    let (m, set) = (t.strs("method")?, t.strs("record_set")?);
     Ok(m.iter().zip(&set).map(|(m, s)| if s == "all" { m.clone() } else { format!("{m} [{s}]") }).collect())
 }
 
@@ -19,12 +19,12 @@ fn comparison_section(out: &Path, md: &mut String) -> anyhow::Result<()> {
     if !path.exists() {
         return Ok(());
     }
-    let t = rockfrag_outputs::read_table(&path)?;
+    let t = crate::frames::read_file(&path)?;
     if t.num_rows() == 0 {
         return Ok(());
     }
-    let (s, c, l, im, m, set) = (string_column(&t, "structure")?, string_column(&t, "configuration")?, string_column(&t, "limit_state")?, string_column(&t, "im_name")?, string_column(&t, "method")?, string_column(&t, "record_set")?);
-    let (median, beta, ratio, n) = (float_column(&t, "median")?, float_column(&t, "beta")?, float_column(&t, "median_over_ida")?, float_column(&t, "n_records")?);
+    let (s, c, l, im, m, set) = (t.strs("structure")?, t.strs("configuration")?, t.strs("limit_state")?, t.strs("im_name")?, t.strs("method")?, t.strs("record_set")?);
+    let (median, beta, ratio, n) = (t.f64s("median")?, t.f64s("beta")?, t.f64s("median_over_ida")?, t.f64s("n_records")?);
     let _ = writeln!(md, "\n## Fragility methods beside IDA\n\nEvery method on the same records (`record_set`), IDA (hunt-and-fill to the cap) as the reference. Per structure, the geometric mean and the range of median / IDA median over its configurations, limit states and IMs:\n\n| structure | records | method | median / IDA (geometric mean) | min | max | cases |\n|---|---|---|---|---|---|---|");
     let mut structures: Vec<(&str, &str)> = Vec::new();
     for k in 0..t.num_rows() {
@@ -52,16 +52,16 @@ fn comparison_section(out: &Path, md: &mut String) -> anyhow::Result<()> {
 
 /// Write `summary.md` into `out` (atomically; deterministic text) from `fragilities.parquet`.
 pub fn write_summary(study: &Study, out: &Path) -> anyhow::Result<()> {
-    let t = rockfrag_outputs::read_table(&out.join("fragilities.parquet"))?;
+    let t = crate::frames::read(out, "fragilities")?;
     let (s, c, l, im) = (
-        string_column(&t, "structure")?,
-        string_column(&t, "configuration")?,
-        string_column(&t, "limit_state")?,
-        string_column(&t, "im_name")?,
+        t.strs("structure")?,
+        t.strs("configuration")?,
+        t.strs("limit_state")?,
+        t.strs("im_name")?,
     );
     let m = method_labels(&t)?;
-    let (median, beta, status) = (float_column(&t, "median")?, float_column(&t, "beta")?, string_column(&t, "status")?);
-    let n = float_column(&t, "n_records")?;
+    let (median, beta, status) = (t.f64s("median")?, t.f64s("beta")?, t.strs("status")?);
+    let n = t.f64s("n_records")?;
     let find = |st: &str, cf: &str, ls: &str, i: &str, me: &str| (0..t.num_rows()).find(|&k| s[k] == st && c[k] == cf && l[k] == ls && im[k] == i && m[k] == me);
     let mut md = String::new();
     let _ = writeln!(md, "# rockfrag summary: study `{}`\n", study.name);
@@ -93,9 +93,9 @@ pub fn write_summary(study: &Study, out: &Path) -> anyhow::Result<()> {
         }
     }
     if !study.thesis_fits.is_empty() {
-        let d = rockfrag_outputs::read_table(&out.join("demand_models.parquet"))?;
-        let (ds, dc, de, di) = (string_column(&d, "structure")?, string_column(&d, "configuration")?, string_column(&d, "edp")?, string_column(&d, "im_name")?);
-        let (dr2, db, dn) = (float_column(&d, "r_squared")?, float_column(&d, "beta")?, float_column(&d, "n")?);
+        let d = crate::frames::read(out, "demand_models")?;
+        let (ds, dc, de, di) = (d.strs("structure")?, d.strs("configuration")?, d.strs("edp")?, d.strs("im_name")?);
+        let (dr2, db, dn) = (d.f64s("r_squared")?, d.f64s("beta")?, d.f64s("n")?);
         let _ = writeln!(md, "\n## Cloud fits beside the published ones\n\n| structure | configuration | EDP | IM | runs | R² rockfrag | R² published | β rockfrag | β published | source |\n|---|---|---|---|---|---|---|---|---|---|");
         for v in &study.thesis_fits {
             let k = (0..d.num_rows()).find(|&k| ds[k] == v.structure && dc[k] == v.configuration && de[k] == v.edp && di[k] == v.im);
@@ -178,13 +178,13 @@ impl PreviousMedians {
     /// The "How the medians moved" section: every fragility of this run (`t`, the fragilities
     /// table) beside the earlier run's median, with the ratio; earlier rows no longer produced
     /// are listed too.
-    pub fn section(&self, t: &rockfrag_outputs::Table, md: &mut String) -> anyhow::Result<()> {
-        let (s, c, l, im) = (string_column(t, "structure")?, string_column(t, "configuration")?, string_column(t, "limit_state")?, string_column(t, "im_name")?);
+    pub fn section(&self, t: &impl Columns, md: &mut String) -> anyhow::Result<()> {
+        let (s, c, l, im) = (t.strs("structure")?, t.strs("configuration")?, t.strs("limit_state")?, t.strs("im_name")?);
         let m = method_labels(t)?;
-        let (median, n) = (float_column(t, "median")?, float_column(t, "n_records")?);
+        let (median, n) = (t.f64s("median")?, t.f64s("n_records")?);
         let _ = writeln!(md, "\n## How the medians moved\n\nBeside the medians of `{}` (an earlier run; 4 decimals as printed there).\n\n| structure | configuration | limit state | IM | method | before | records before | now | records now | now / before |\n|---|---|---|---|---|---|---|---|---|---|", self.file);
         let mut seen = vec![false; self.medians.len()];
-        for k in 0..t.num_rows() {
+        for k in 0..t.rows() {
             let key = (s[k].clone(), c[k].clone(), l[k].clone(), im[k].clone(), m[k].clone());
             let before = self.medians.iter().position(|(pk, _)| *pk == key);
             let (b, bn, ratio) = match before {

@@ -6,6 +6,9 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// A real single-node Slurm cluster for the tests of `rockfrag slurm` (issue 12).
+pub mod slurm;
+
 /// The shipped records folder.
 pub fn shipped() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../catalogue/data/records")

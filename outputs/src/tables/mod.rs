@@ -18,6 +18,7 @@ pub mod wall_responses;
 pub mod sweep;
 pub mod fragility_comparison;
 pub mod msa_stripes;
+pub mod stripe_demands;
 pub mod vulnerability;
 
 /// The unit metadata of a column whose unit is given row by row in column `unit_column`: the

@@ -11,6 +11,7 @@ use rockfrag_cloud::{fit_power_law, CloudPoint, ExclusionReason};
 use rockfrag_outputs::tables::demand_models::DemandModelRow;
 use rockfrag_outputs::{ColumnData, Table};
 use std::collections::{BTreeMap, HashMap};
+use std::path::Path;
 
 /// Stage name.
 pub const NAME: &str = "demand_models";
@@ -18,7 +19,10 @@ pub const NAME: &str = "demand_models";
 /// (3: `edp_unit`, `a_unit`, `im_name`.)
 pub const VERSION: u32 = 3;
 
-/// A column of a table as floats (NaN for nulls), or an error naming it.
+/// A column of an in-memory table as floats (NaN for nulls), or an error naming it.
+///
+/// Legacy: the run's statistics, summary and plots read their tables with polars
+/// (`crate::frames`); only `export.rs` still uses these three readers (issue 13 §2, to move).
 pub fn float_column(t: &Table, name: &str) -> anyhow::Result<Vec<f64>> {
     match t.column(name).map(|c| &c.data) {
         Some(ColumnData::F64(v)) => Ok(v.clone()),
@@ -93,47 +97,34 @@ pub fn ims_of(model: &str) -> &'static [(&'static str, &'static str)] {
     }
 }
 
-/// Join `responses` with `intensity_measures` (scale factor applied to PGA/PGV).
-pub fn runs(responses: &Table, ims: &Table) -> anyhow::Result<Vec<Run>> {
-    let by_id = peaks_by_record(ims)?;
-    let (structure, configuration, model, record, status) = (
-        string_column(responses, "structure")?,
-        string_column(responses, "configuration")?,
-        string_column(responses, "model")?,
-        string_column(responses, "record_id")?,
-        string_column(responses, "status")?,
-    );
-    let overturned = bool_column(responses, "overturned")?;
-    let (scale, p, alpha, t_uni, p_t_uni) = (
-        float_column(responses, "scale_factor")?,
-        float_column(responses, "p_rad_s")?,
-        float_column(responses, "alpha_rad")?,
-        float_column(responses, "t_uni_s")?,
-        float_column(responses, "p_t_uni")?,
-    );
+/// The analytical runs of the run folder `out`: `responses` left-joined with
+/// `intensity_measures` by record id in polars (`frames::join_scaled_peaks`; scale factor applied
+/// to PGA/PGV), in the table's row order.
+pub fn runs(out: &Path) -> anyhow::Result<Vec<Run>> {
+    let t = crate::frames::join_scaled_peaks(out, "responses")?;
+    let (structure, configuration, model, record, status) = (t.strs("structure")?, t.strs("configuration")?, t.strs("model")?, t.strs("record_id")?, t.strs("status")?);
+    let overturned = t.bools("overturned")?;
+    let (p, alpha, t_uni, p_t_uni) = (t.f64s("p_rad_s")?, t.f64s("alpha_rad")?, t.f64s("t_uni_s")?, t.f64s("p_t_uni")?);
+    let (pga, pgv) = (t.f64s("pga_g_scaled")?, t.f64s("pgv_m_s_scaled")?);
     let mut edp_columns: BTreeMap<&'static str, Vec<f64>> = BTreeMap::new();
     for name in edps_of("rigid_block").iter().chain(edps_of("post_tensioned_wall")) {
-        edp_columns.insert(name, float_column(responses, name)?);
+        edp_columns.insert(name, t.f64s(name)?);
     }
     let mut out = Vec::with_capacity(record.len());
-    for i in 0..record.len() {
-        let &(pga_g, pgv_m_s) = by_id
-            .get(record[i].as_str())
-            .ok_or_else(|| anyhow::anyhow!("record `{}` of responses has no intensity measures", record[i]))?;
-        let (pga_g, pgv_m_s) = (pga_g * scale[i], pgv_m_s * scale[i]);
+    for (i, record_id) in record.into_iter().enumerate() {
         let ims = BTreeMap::from([
             ("p_t_uni", p_t_uni[i]),
-            ("p_pgv_over_g_tan_alpha", rockfrag_cloud::p_pgv_over_g_tan_alpha(p[i], pgv_m_s, alpha[i])),
+            ("p_pgv_over_g_tan_alpha", rockfrag_cloud::p_pgv_over_g_tan_alpha(p[i], pgv[i], alpha[i])),
             ("t_uni_s", t_uni[i]),
-            ("pgv_m_s", pgv_m_s),
-            ("pga_g", pga_g),
+            ("pgv_m_s", pgv[i]),
+            ("pga_g", pga[i]),
         ]);
         let edps = edp_columns.iter().map(|(k, v)| (*k, v[i])).collect();
         out.push(Run {
             structure: structure[i].clone(),
             configuration: configuration[i].clone(),
             model: model[i].clone(),
-            record_id: record[i].clone(),
+            record_id,
             status: status[i].clone(),
             overturned: overturned[i],
             edps,
@@ -143,39 +134,25 @@ pub fn runs(responses: &Table, ims: &Table) -> anyhow::Result<Vec<Run>> {
     Ok(out)
 }
 
-/// PGA (g) and PGV (m/s) of every record at scale 1, by record id.
-fn peaks_by_record(ims: &Table) -> anyhow::Result<HashMap<String, (f64, f64)>> {
-    let im_ids = string_column(ims, "record_id")?;
-    let (pga, pgv) = (float_column(ims, "pga_g")?, float_column(ims, "pgv_m_s")?);
-    Ok(im_ids.into_iter().zip(pga.into_iter().zip(pgv)).collect())
-}
-
-/// Join `wall_responses` with `intensity_measures` (scale factor applied to PGA/PGV; t_uni and
-/// Sa(T1) are per run already).
-pub fn wall_runs(walls: &Table, ims: &Table) -> anyhow::Result<Vec<Run>> {
-    let by_id = peaks_by_record(ims)?;
-    let (structure, configuration, record, status) = (
-        string_column(walls, "structure")?,
-        string_column(walls, "configuration")?,
-        string_column(walls, "record_id")?,
-        string_column(walls, "status")?,
-    );
-    let (scale, t_uni, sa) = (float_column(walls, "scale_factor")?, float_column(walls, "t_uni_s")?, float_column(walls, "sa_t1_g")?);
+/// The fibre-wall runs of the run folder `out`: `wall_responses` left-joined with
+/// `intensity_measures` in polars (scale factor applied to PGA/PGV; t_uni and Sa(T1) are per run
+/// already), in the table's row order.
+pub fn wall_runs(out: &Path) -> anyhow::Result<Vec<Run>> {
+    let t = crate::frames::join_scaled_peaks(out, "wall_responses")?;
+    let (structure, configuration, record, status) = (t.strs("structure")?, t.strs("configuration")?, t.strs("record_id")?, t.strs("status")?);
+    let (t_uni, sa, pga, pgv) = (t.f64s("t_uni_s")?, t.f64s("sa_t1_g")?, t.f64s("pga_g_scaled")?, t.f64s("pgv_m_s_scaled")?);
     let mut edp_columns: BTreeMap<&'static str, Vec<f64>> = BTreeMap::new();
     for name in crate::walls::WALL_EDPS {
-        edp_columns.insert(name, float_column(walls, name)?);
+        edp_columns.insert(name, t.f64s(name)?);
     }
     let mut out = Vec::with_capacity(record.len());
-    for i in 0..record.len() {
-        let &(pga_g, pgv_m_s) = by_id
-            .get(record[i].as_str())
-            .ok_or_else(|| anyhow::anyhow!("record `{}` of wall_responses has no intensity measures", record[i]))?;
-        let ims = BTreeMap::from([("t_uni_s", t_uni[i]), ("pgv_m_s", pgv_m_s * scale[i]), ("pga_g", pga_g * scale[i]), ("sa_t1_g", sa[i])]);
+    for (i, record_id) in record.into_iter().enumerate() {
+        let ims = BTreeMap::from([("t_uni_s", t_uni[i]), ("pgv_m_s", pgv[i]), ("pga_g", pga[i]), ("sa_t1_g", sa[i])]);
         out.push(Run {
             structure: structure[i].clone(),
             configuration: configuration[i].clone(),
             model: "fibre_wall".to_owned(),
-            record_id: record[i].clone(),
+            record_id,
             status: status[i].clone(),
             overturned: false,
             edps: edp_columns.iter().map(|(k, v)| (*k, v[i])).collect(),

@@ -26,7 +26,6 @@
 //! clutched oscillator's step size underflowed at the record's end (Lucerne, 5 of 120 runs).
 use super::{Configuration, PerRecordStage};
 use crate::plan::RecordsPlan;
-use crate::stages::demand_models_stage::{float_column, string_column};
 use crate::structures::ModelSpec;
 use rockfrag_outputs::tables::flexible_responses::FlexibleResponseRow;
 use rockfrag_rocking::{simulate, InitialState, Model, SampledMotion, SolverSettings};
@@ -279,13 +278,10 @@ fn token(s: &str) -> String {
 /// Returns the number of files written or unchanged.
 pub fn write_plots(out: &Path) -> anyhow::Result<usize> {
     use rockfrag_outputs::plots::{LinePlot, LineSeries};
-    let t = rockfrag_outputs::read_table(&out.join(OUTPUT))?;
-    let (sw, cf, rid, st) = (string_column(&t, "sweep")?, string_column(&t, "configuration")?, string_column(&t, "record_id")?, string_column(&t, "status")?);
-    let (ratio, theta) = (float_column(&t, "omega_n_over_p")?, float_column(&t, "peak_rotation_over_alpha")?);
-    let overturned = match &t.column("overturned").map(|c| &c.data) {
-        Some(rockfrag_outputs::ColumnData::Bool(v)) => v.clone(),
-        _ => anyhow::bail!("{OUTPUT}: no bool column `overturned`"),
-    };
+    let t = crate::frames::read_file(&out.join(OUTPUT))?;
+    let (sw, cf, rid, st) = (t.strs("sweep")?, t.strs("configuration")?, t.strs("record_id")?, t.strs("status")?);
+    let (ratio, theta) = (t.f64s("omega_n_over_p")?, t.f64s("peak_rotation_over_alpha")?);
+    let overturned = t.bools("overturned")?;
     let mut plots: Vec<((String, String), LinePlot)> = Vec::new();
     for k in 0..t.num_rows() {
         let key = (sw[k].clone(), rid[k].clone());
@@ -329,8 +325,8 @@ pub fn write_plots(out: &Path) -> anyhow::Result<usize> {
 
 /// The plot files [`write_plots`] makes for the rows of `out`'s table (to tell whether they exist).
 pub fn plot_files(out: &Path) -> Vec<std::path::PathBuf> {
-    let Ok(t) = rockfrag_outputs::read_table(&out.join(OUTPUT)) else { return Vec::new() };
-    let (Ok(sw), Ok(rid)) = (string_column(&t, "sweep"), string_column(&t, "record_id")) else { return Vec::new() };
+    let Ok(t) = crate::frames::read_file(&out.join(OUTPUT)) else { return Vec::new() };
+    let (Ok(sw), Ok(rid)) = (t.strs("sweep"), t.strs("record_id")) else { return Vec::new() };
     let mut files: Vec<std::path::PathBuf> = sw.iter().zip(&rid).map(|(s, r)| out.join("plots").join(format!("flexible_{}_{}.svg", token(s), token(r)))).collect();
     files.dedup();
     files
@@ -344,17 +340,11 @@ pub fn summary_section(sweeps: &[FlexibleSweep], out: &Path, md: &mut String) ->
     if sweeps.is_empty() || !out.join(OUTPUT).is_file() {
         return Ok(());
     }
-    let t = rockfrag_outputs::read_table(&out.join(OUTPUT))?;
-    let (sw, cf, rid, st) = (string_column(&t, "sweep")?, string_column(&t, "configuration")?, string_column(&t, "record_id")?, string_column(&t, "status")?);
-    let (theta, u, acc) = (float_column(&t, "peak_rotation_over_alpha")?, float_column(&t, "peak_deformation_over_ucr")?, float_column(&t, "peak_abs_acceleration_g")?);
-    let overturned = match &t.column("overturned").map(|c| &c.data) {
-        Some(rockfrag_outputs::ColumnData::Bool(v)) => v.clone(),
-        _ => anyhow::bail!("{OUTPUT}: no bool column `overturned`"),
-    };
-    let rsn = match &t.column("rsn").map(|c| &c.data) {
-        Some(rockfrag_outputs::ColumnData::OptI64(v)) => v.clone(),
-        _ => anyhow::bail!("{OUTPUT}: no int64 column `rsn`"),
-    };
+    let t = crate::frames::read_file(&out.join(OUTPUT))?;
+    let (sw, cf, rid, st) = (t.strs("sweep")?, t.strs("configuration")?, t.strs("record_id")?, t.strs("status")?);
+    let (theta, u, acc) = (t.f64s("peak_rotation_over_alpha")?, t.f64s("peak_deformation_over_ucr")?, t.f64s("peak_abs_acceleration_g")?);
+    let overturned = t.bools("overturned")?;
+    let rsn = t.opt_i64s("rsn")?;
     let median = |mut v: Vec<f64>| -> String {
         v.retain(|x| x.is_finite());
         if v.is_empty() {

@@ -36,14 +36,16 @@ use std::collections::HashMap;
 
 /// Stage name.
 pub const NAME: &str = "fragilities";
-/// Code version (4: first-crossing cloud-to-IDA, analysts' columns, the methods of issue 11).
-pub const VERSION: u32 = 4;
+/// Code version (4: first-crossing cloud-to-IDA, analysts' columns, the methods of issue 11;
+/// 5: `stripe_demands`, the demands at the MSA stripes and the hazard's return periods).
+pub const VERSION: u32 = 5;
 /// Tables the stage writes.
 pub const OUTPUTS: &[&str] = &[
     "fragilities.parquet",
     "ida_points.parquet",
     "ida_capacities.parquet",
     "msa_stripes.parquet",
+    "stripe_demands.parquet",
     "fragility_comparison.parquet",
     "vulnerability.parquet",
 ];

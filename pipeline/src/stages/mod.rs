@@ -35,6 +35,7 @@ mod ims_stage;
 mod records_stage;
 mod responses_stage;
 mod spectra_stage;
+pub mod stripe_demands;
 pub mod flexible_sweep_stage;
 pub mod wall_profiles_stage;
 pub mod wall_responses_stage;
@@ -176,32 +177,53 @@ pub fn execute<S: PerRecordStage>(
     progress: &Progress,
 ) -> anyhow::Result<(Vec<(String, S::Output)>, ExecutionCounts)> {
     let bar = progress.bar(S::NAME, units.len());
-    let results: Vec<anyhow::Result<(String, S::Output, bool)>> = units
+    let share = cache.share();
+    // the unit list's name for the shard partition: the stage and its parameters (one list
+    // per structure of a stage)
+    let list = format!("{}:{}", S::NAME, crate::hash::sha256_hex(stage.params().to_string().as_bytes()));
+    let results: Vec<anyhow::Result<Option<(String, S::Output, bool)>>> = units
         .par_iter()
-        .map(|unit| {
+        .enumerate()
+        .map(|(i, unit)| {
             let key = unit_key(stage, unit.upstream_key);
             if let Some(value) = cache.get::<S::Output>(S::NAME, &key) {
                 bar.inc(1);
-                return Ok((key, value, true));
+                share.inspect(|s| s.cached());
+                return Ok(Some((key, value, true)));
+            }
+            if let Some(s) = share.filter(|s| !s.owns(&list, i)) {
+                // another shard's unit: never computed here
+                s.left();
+                bar.inc(1);
+                return Ok(None);
             }
             let record = unit.input.record()?;
             let value = stage.compute(record).map_err(|e| e.context(format!("stage `{}`, record `{}`", S::NAME, unit.record_id)))?;
             cache.put(S::NAME, &key, &value)?;
+            share.inspect(|s| s.computed());
             bar.inc(1);
-            Ok((key, value, false))
+            Ok(Some((key, value, false)))
         })
         .collect();
     bar.finish_and_clear();
     let mut counts = ExecutionCounts::default();
     let mut out = Vec::with_capacity(results.len());
+    let mut left = 0;
     for r in results {
-        let (key, value, hit) = r?;
-        if hit {
-            counts.cached += 1;
-        } else {
-            counts.computed += 1;
+        match r? {
+            Some((key, value, hit)) => {
+                if hit {
+                    counts.cached += 1;
+                } else {
+                    counts.computed += 1;
+                }
+                out.push((key, value));
+            }
+            None => left += 1,
         }
-        out.push((key, value));
+    }
+    if left > 0 {
+        return Err(crate::shard::LeftToOtherShards { stage: S::NAME.to_owned(), units: left }.into());
     }
     Ok((out, counts))
 }

@@ -38,6 +38,9 @@ pub(crate) enum Rerun {
     Analytical(ResponseRow),
     /// Wall run.
     Wall(WallResponseRow),
+    /// Not cached, and owned by another shard of this wave (never seen by a plain run, whose
+    /// process owns every unit): the record's trace stops here in this shard.
+    LeftToOtherShard,
 }
 
 impl Rerun {
@@ -49,6 +52,7 @@ impl Rerun {
             Rerun::Analytical(r) => RerunOutcome::Dcr(ls.edp_of(r).unwrap_or(f64::NAN) / ls.capacity),
             Rerun::Wall(r) if r.status != "completed" => RerunOutcome::NotConverged(r.status_detail.clone().unwrap_or(r.status.clone())),
             Rerun::Wall(r) => RerunOutcome::Dcr(wall_edp(r, &ls.edp) / ls.capacity),
+            Rerun::LeftToOtherShard => RerunOutcome::NotConverged("left to another shard".to_owned()),
         }
     }
 }
@@ -149,15 +153,35 @@ impl RecordRunner<'_> {
         self.selected.get(id).copied().ok_or_else(|| anyhow::anyhow!("record `{id}` not selected"))
     }
 
+    /// Whether this process computes record `i`'s reruns: always, unless it is a shard of a
+    /// wave and another shard owns the record's trace (see [`crate::shard`]).
+    fn owns(&self, i: usize) -> bool {
+        self.cache.share().is_none_or(|s| s.owns(&format!("{}/{}", self.subject.name(), self.configuration), i))
+    }
+
     /// Record `i` of the group run at `scale`, cache-first.
     pub(crate) fn run(&self, i: usize, scale: f64) -> anyhow::Result<Rerun> {
         let sel = self.selected_of(i)?;
         let record_id = &self.group[i].record_id;
         let scale_key = format!("{:016x}", scale.to_bits());
+        let owned = |stage: &str, key: &str| {
+            let hit = self.cache.contains(stage, key);
+            if let Some(s) = self.cache.share() {
+                match (hit, self.owns(i)) {
+                    (true, _) => s.cached(),
+                    (false, true) => s.computed(),
+                    (false, false) => s.left(),
+                }
+            }
+            hit || self.owns(i)
+        };
         match (self.subject, self.built) {
             (Subject::Analytical { structure, settings, params }, Built::Analytical(model)) => {
                 let c = &structure.configurations[self.index];
                 let key = stage_key("reruns", ResponsesStage::VERSION, &serde_json::json!({ "structure": params, "configuration": c }), &[&sel.unit_key, &scale_key]);
+                if !owned("reruns", &key) {
+                    return Ok(Rerun::LeftToOtherShard);
+                }
                 self.cache
                     .get_or_put("reruns", &key, || {
                         let mut r = run_one(structure, c, model, self.inputs[sel.input].record()?, scale, settings)?;
@@ -169,6 +193,9 @@ impl RecordRunner<'_> {
             (Subject::Wall { wall, params }, Built::Wall(model)) => {
                 let c = &wall.configurations[self.index];
                 let key = stage_key("wall_reruns", WallResponsesStage::VERSION, &serde_json::json!({ "wall": params, "configuration": c }), &[&sel.unit_key, &scale_key]);
+                if !owned("wall_reruns", &key) {
+                    return Ok(Rerun::LeftToOtherShard);
+                }
                 self.cache
                     .get_or_put("wall_reruns", &key, || {
                         let mut r = run_wall(wall, model, c, self.inputs[sel.input].record()?, scale)?;

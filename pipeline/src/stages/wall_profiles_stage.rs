@@ -447,15 +447,14 @@ pub fn design_forces(forces: &[f64], heights: &[f64]) -> (Vec<f64>, Vec<f64>) {
 /// displacement, floor acceleration, storey shear and storey moment against height, one series
 /// per configuration, the DDBD design values dashed. Returns the files written.
 pub fn write_plots(out: &std::path::Path, dir: &std::path::Path) -> anyhow::Result<usize> {
-    use crate::stages::demand_models_stage::{float_column, string_column};
     use rockfrag_outputs::plots::{ProfilePlot, ProfileSeries};
     let path = out.join("wall_profiles.parquet");
     if !path.is_file() {
         return Ok(0);
     }
-    let t = rockfrag_outputs::read_table(&path)?;
-    let (s, c) = (string_column(&t, "structure")?, string_column(&t, "configuration")?);
-    let (top, bottom) = (float_column(&t, "floor_height_m")?, float_column(&t, "storey_bottom_height_m")?);
+    let t = crate::frames::read_file(&path)?;
+    let (s, c) = (t.strs("structure")?, t.strs("configuration")?);
+    let (top, bottom) = (t.f64s("floor_height_m")?, t.f64s("storey_bottom_height_m")?);
     let cols = [
         ("displacement", "mean peak floor displacement [m]", "mean_peak_floor_displacement_m", Some("design_floor_displacement_m"), Kind::Floor0),
         ("acceleration", "mean peak floor acceleration [g]", "mean_peak_floor_acceleration_g", None, Kind::Floor),
@@ -478,7 +477,7 @@ pub fn write_plots(out: &std::path::Path, dir: &std::path::Path) -> anyhow::Resu
             }
         }
         for (stem, label, column, design, kind) in &cols {
-            let v = float_column(&t, column)?;
+            let v = t.f64s(column)?;
             let profile = |idx: &[usize], v: &[f64]| -> Vec<(f64, f64)> { kind.points(idx.iter().map(|&k| (v[k], bottom[k], top[k])).collect()) };
             let series: Vec<ProfileSeries> = configs
                 .iter()
@@ -493,7 +492,7 @@ pub fn write_plots(out: &std::path::Path, dir: &std::path::Path) -> anyhow::Resu
             }
             let mut references = Vec::new();
             if let Some(d) = design {
-                let dv = float_column(&t, d)?;
+                let dv = t.f64s(d)?;
                 let idx: Vec<usize> = rows.iter().copied().filter(|&k| &c[k] == configs[0]).collect();
                 let points = profile(&idx, &dv);
                 if points.len() >= 2 && points.iter().all(|(x, _)| x.is_finite()) {

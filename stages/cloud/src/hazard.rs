@@ -128,6 +128,27 @@ impl HazardCurve {
         let s = segment_slope(self.im[i], self.im[j], self.mafe[i], self.mafe[j]);
         Some(self.mafe[i] * (s * (im / self.im[i]).ln()).exp())
     }
+
+    /// The IM whose MAFE is `mafe` (1/yr) — the inverse of [`HazardCurve::mafe_at`] on the same
+    /// piecewise log-log linear curve: on the segment with `λ_i > mafe > λ_{i+1}`,
+    /// `im = im_i·exp(ln(mafe/λ_i)/s_i)`; at a node (or on a flat run of equal MAFEs) the
+    /// smallest IM with that MAFE. `None` outside `[λ_min, λ_max]` (no extrapolation) or for
+    /// NaN. The IM of a return period `T` is `im_at_mafe(1/T)`.
+    pub fn im_at_mafe(&self, mafe: f64) -> Option<f64> {
+        let last = self.mafe.len() - 1;
+        if !(mafe <= self.mafe[0] && mafe >= self.mafe[last]) {
+            return None;
+        }
+        // First node whose MAFE is <= mafe (MAFEs are non-increasing).
+        let j = self.mafe.partition_point(|&l| l > mafe);
+        if self.mafe[j] == mafe {
+            return Some(self.im[j]);
+        }
+        // j > 0: mafe < λ_0 here; λ_{j-1} > mafe > λ_j, so the slope is finite and < 0.
+        let i = j - 1;
+        let s = segment_slope(self.im[i], self.im[j], self.mafe[i], self.mafe[j]);
+        Some(self.im[i] * ((mafe / self.mafe[i]).ln() / s).exp())
+    }
 }
 
 /// Log-log slope of a hazard segment.

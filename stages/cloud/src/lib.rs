@@ -21,7 +21,8 @@
 //! * [`CensoredPoint`], [`CensoredSettings`], [`fit_power_law_censored`] →
 //!   [`CensoredDemandModel`] (with a [`CensoredStatus`]) — the
 //!   collapse-aware cloud; [`censored_log_likelihood`] and its gradient.
-//! * [`standard_normal_cdf`] — Φ.
+//! * [`standard_normal_cdf`] — Φ (`rockfrag_fragility::normal_cdf`, kept
+//!   hand-written there: statrs' Φ is only ~1e-10 accurate, ours ~1e-15).
 //! * [`p_t_uni`], [`p_pgv_over_g_tan_alpha`] — dimensionless IMs (§3.7.1).
 //! * [`HazardCurve`] (validated), [`mean_annual_frequency`],
 //!   [`mean_annual_frequency_parts`] → [`HazardIntegral`],

@@ -38,7 +38,23 @@
 //! * [`DamageState`], [`mean_loss_ratio`] — vulnerability.
 //! * [`normal_cdf`], [`normal_ln_cdf`], [`normal_pdf`], [`normal_ln_pdf`],
 //!   [`inverse_mills_ratio`] — the standard normal, robust in both tails;
-//!   [`normal_quantile`] — `Φ⁻¹` (Acklam + one Halley step, ~1 ulp).
+//!   [`normal_quantile`] — `Φ⁻¹`.
+//!
+//! ## Which distribution functions come from statrs
+//!
+//! The density `φ`, `ln φ` and the quantile `Φ⁻¹` are statrs' 0.19
+//! (`Normal::pdf`, `ln_pdf`, `inverse_cdf`): on 50-digit mpmath references
+//! they are within 2e-16, 0 and 4.4e-16 relative. `Φ`, `ln Φ` and the
+//! inverse Mills ratio `φ/Φ` stay hand-written (all-positive erf series
+//! for `|z| <= 1.5`, Mills-ratio continued fraction beyond; ≤ 1e-15
+//! relative on `[−37.5, 8]`, `ln Φ` and `φ/Φ` to `z = −1000`): statrs'
+//! `Φ = ½ erfc(−z/√2)` errs by up to 1e-10 relative (7e-11 in the lower
+//! tail), and it has no `ln Φ` (ln of its `Φ` is −∞ below `z ≈ −38.5`).
+//! The binomial likelihoods (MSA, eq 3.39) are written with `ln Φ(±u)`,
+//! not statrs' `Binomial::ln_pmf(Φ(u))`, which is −∞ once `Φ(u)` rounds to
+//! 0 or 1 and loses digits to `ln(1 − p)` before that (3e-9 at `u = 6`).
+//! All figures: `tests/test_distribution_accuracy_vs_statrs.rs` on
+//! `tests/reference/distribution_accuracy_reference.json` (script alongside).
 //! * [`FragilityError`] — the single error type (invalid inputs/settings).
 //!
 //! ## Overturning fragility by maximum likelihood (eq 3.39)
@@ -226,8 +242,7 @@
 //!   GLM fragility fitting and sequential damage-state vulnerability.
 //! * McCullagh, P. & Nelder, J. A. (1989). *Generalized Linear Models*, 2nd
 //!   ed., Chapman & Hall (binomial GLMs, IRLS).
-//! * Acklam, P. J. (2003). An algorithm for computing the inverse normal
-//!   cumulative distribution function (online note).
+//! * statrs 0.19 (Rust statistics crate): `Normal` density and quantile.
 //! * The 2020 PhD thesis, §3.7.3 (eq 3.39) and §7.9.2–7.9.3 (eq 7.51–7.54).
 #![deny(missing_docs)]
 #![forbid(unsafe_code)]

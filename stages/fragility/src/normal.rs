@@ -2,12 +2,19 @@
 //! inverse Mills ratio `φ/Φ`, valid for every finite argument, and the
 //! quantile `Φ⁻¹`.
 //!
-//! Implemented here rather than with `statrs` 0.18: its `erfc` has relative
-//! errors up to ~5e-11 at moderate arguments (e.g. `Φ(−1.96)`), well above
-//! what the tabulated-value tests demand.
+//! The density `φ` and `ln φ` are statrs' (`Normal::standard()`, 0.19):
+//! as accurate as possible in double precision (`exp(−z²/2)/√(2π)`, one
+//! rounding fewer than `exp(−z²/2 − ln√(2π))`; `ln φ` bit-identical to the
+//! former hand-written one). `Φ`, `ln Φ` and `φ/Φ` stay here:
+//! statrs' `Φ = ½ erfc(−z/√2)` has relative errors up to ~1e-10 (measured
+//! 1.0e-10 at z = −0.75 and 7e-11 in the lower tail against 50-digit mpmath;
+//! ours ≤ 1e-15) and it has no `ln Φ` (ln of its `Φ` is −∞ below
+//! z ≈ −38.5) nor `φ/Φ`. The quantile `Φ⁻¹` is statrs' `inverse_cdf`
+//! (5e-16 relative; it replaced Acklam's approximation with a Halley step,
+//! 9e-16), reflected here so that antisymmetry holds by construction. Figures:
+//! `tests/test_distribution_accuracy_vs_statrs.rs`.
 
-/// `ln √(2π)`.
-const LN_SQRT_2PI: f64 = 0.918_938_533_204_672_8;
+use statrs::distribution::{Continuous, ContinuousCDF, Normal};
 
 /// For `|z| > 1.5` the tails use the Mills-ratio continued fraction, inside
 /// the positive-term series of `erf`.
@@ -42,16 +49,17 @@ fn erf_series(x: f64) -> f64 {
     std::f64::consts::FRAC_2_SQRT_PI * (-x2).exp() * sum
 }
 
-/// Standard normal density `φ(z) = exp(−z²/2)/√(2π)`.
+/// Standard normal density `φ(z) = exp(−z²/2)/√(2π)` (statrs' `Normal::pdf`).
 #[must_use]
 pub fn normal_pdf(z: f64) -> f64 {
-    (-0.5 * z * z - LN_SQRT_2PI).exp()
+    Normal::standard().pdf(z)
 }
 
-/// Natural logarithm of the standard normal density, `−z²/2 − ln√(2π)`.
+/// Natural logarithm of the standard normal density, `−z²/2 − ln√(2π)`
+/// (statrs' `Normal::ln_pdf`).
 #[must_use]
 pub fn normal_ln_pdf(z: f64) -> f64 {
-    -0.5 * z * z - LN_SQRT_2PI
+    Normal::standard().ln_pdf(z)
 }
 
 /// Standard normal CDF: `½(1 + erf(z/√2))` for `|z| <= 1.5`, `φ(z)·R(−z)`
@@ -103,56 +111,14 @@ pub fn inverse_mills_ratio(z: f64) -> f64 {
     }
 }
 
-/// Coefficients of Acklam's rational approximation of `Φ⁻¹` (central region).
-const ACKLAM_A: [f64; 6] = [
-    -3.969_683_028_665_376e1,
-    2.209_460_984_245_205e2,
-    -2.759_285_104_469_687e2,
-    1.383_577_518_672_69e2,
-    -3.066_479_806_614_716e1,
-    2.506_628_277_459_239,
-];
-const ACKLAM_B: [f64; 5] = [
-    -5.447_609_879_822_406e1,
-    1.615_858_368_580_409e2,
-    -1.556_989_798_598_866e2,
-    6.680_131_188_771_972e1,
-    -1.328_068_155_288_572e1,
-];
-/// Coefficients of Acklam's approximation (tail region).
-const ACKLAM_C: [f64; 6] = [
-    -7.784_894_002_430_293e-3,
-    -3.223_964_580_411_365e-1,
-    -2.400_758_277_161_838,
-    -2.549_732_539_343_734,
-    4.374_664_141_464_968,
-    2.938_163_982_698_783,
-];
-const ACKLAM_D: [f64; 4] = [
-    7.784_695_709_041_462e-3,
-    3.224_671_290_700_398e-1,
-    2.445_134_137_142_996,
-    3.754_408_661_907_416,
-];
-/// Boundary between Acklam's tail and central regions.
-const ACKLAM_P_LOW: f64 = 0.024_25;
-
-/// Standard normal quantile `Φ⁻¹(p)`.
-///
-/// Acklam's rational approximation (relative error < 1.15e-9) refined by
-/// one Halley step `x ← x − u/(1 + x·u/2)`, `u = (Φ(x) − p)/φ(x)`, on this
-/// module's accurate `Φ`; the result agrees with `scipy.special.ndtri` to
-/// ~1e-15 relative. Computed on the lower half `p <= ½` and reflected
-/// (`Φ⁻¹(p) = −Φ⁻¹(1 − p)`, `1 − p` exact for `p >= ½`). The residual is
-/// formed without cancellation: `½·erf(x/√2) − (p − ½)` near the centre and
-/// `R(−x) − p/φ(x)` (Mills ratio, `p/φ` through logarithms) in the tail,
-/// so that tiny `p` (down to subnormals) keep full relative accuracy.
+/// Standard normal quantile `Φ⁻¹(p)`: statrs' `Normal::inverse_cdf`
+/// (`−√2·erfc⁻¹(2p)`, Boost's rational approximations of `erfc⁻¹`; within
+/// 5e-16 relative of 50-digit mpmath on `p ∈ [1e-300, 0.99]`), evaluated on
+/// the lower half `p <= ½` and reflected (`Φ⁻¹(p) = −Φ⁻¹(1 − p)`, `1 − p`
+/// exact for `p >= ½`) so that it is exactly antisymmetric.
 ///
 /// `p = 0` gives `−∞`, `p = 1` gives `+∞`; `p` outside `[0, 1]` or `NaN`
 /// gives `NaN`.
-///
-/// Reference: Acklam, P. J. (2003). An algorithm for computing the inverse
-/// normal cumulative distribution function (published online).
 #[must_use]
 pub fn normal_quantile(p: f64) -> f64 {
     if p.is_nan() || !(0.0..=1.0).contains(&p) {
@@ -162,33 +128,8 @@ pub fn normal_quantile(p: f64) -> f64 {
     } else if p == 1.0 {
         f64::INFINITY
     } else if p > 0.5 {
-        -lower_quantile(1.0 - p)
+        -Normal::standard().inverse_cdf(1.0 - p)
     } else {
-        lower_quantile(p)
+        Normal::standard().inverse_cdf(p)
     }
-}
-
-/// `Φ⁻¹(p)` for `0 < p <= ½`.
-fn lower_quantile(p: f64) -> f64 {
-    let x = if p < ACKLAM_P_LOW {
-        let q = (-2.0 * p.ln()).sqrt();
-        let [c0, c1, c2, c3, c4, c5] = ACKLAM_C;
-        let [d0, d1, d2, d3] = ACKLAM_D;
-        (((((c0 * q + c1) * q + c2) * q + c3) * q + c4) * q + c5)
-            / ((((d0 * q + d1) * q + d2) * q + d3) * q + 1.0)
-    } else {
-        let q = p - 0.5;
-        let r = q * q;
-        let [a0, a1, a2, a3, a4, a5] = ACKLAM_A;
-        let [b0, b1, b2, b3, b4] = ACKLAM_B;
-        (((((a0 * r + a1) * r + a2) * r + a3) * r + a4) * r + a5) * q
-            / (((((b0 * r + b1) * r + b2) * r + b3) * r + b4) * r + 1.0)
-    };
-    // u = (Φ(x) − p)/φ(x), evaluated without cancellation.
-    let u = if x >= -TAIL {
-        (0.5 * erf_series(x / std::f64::consts::SQRT_2) - (p - 0.5)) / normal_pdf(x)
-    } else {
-        mills_ratio(-x) - (p.ln() - normal_ln_pdf(x)).exp()
-    };
-    x - u / (1.0 + 0.5 * x * u)
 }
