@@ -38,14 +38,13 @@
 //! Fragilities without a finite median and β (not fitted, too few records) are skipped and
 //! listed on stderr, as are the written files. Nothing is written unless everything converts.
 //! Numbers are written in the shortest decimal that parses back to the same f64.
-use crate::stages::demand_models_stage::{bool_column, float_column, string_column};
+use crate::frames::Frame;
 use anyhow::{bail, Context};
 use rockfrag_outputs::exports::{
     empirical_check_csv, openquake_fragility_nrml, pelicun_demand_csv, pelicun_fragility_csv, pelicun_fragility_metadata_json, DemandColumn, EmpiricalCheck,
     EmpiricalCheckSubject, FragilityComponent, ImtUnit, IntensityMeasure, LimitStateFragility, OqFragilityFunction, OqFragilityModel, OqLimitStateParams,
     EMPIRICAL_CHECK_Z_LIMIT,
 };
-use rockfrag_outputs::{read_table, Table};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::Path;
 
@@ -60,9 +59,9 @@ pub struct ExportReport {
     pub warnings: Vec<String>,
 }
 
-fn table(from: &Path, name: &str) -> anyhow::Result<Table> {
+fn table(from: &Path, name: &str) -> anyhow::Result<Frame> {
     let path = from.join(format!("{name}.parquet"));
-    read_table(&path).with_context(|| format!("reading {} (is {} the output folder of a finished `rockfrag run`?)", path.display(), from.display()))
+    crate::frames::read_file(&path).with_context(|| format!("reading {} (is {} the output folder of a finished `rockfrag run`?)", path.display(), from.display()))
 }
 
 /// An exportable fragility row.
@@ -110,8 +109,8 @@ fn period_label(t1: f64) -> String {
 }
 
 /// First fixed-base period of each wall structure.
-fn wall_periods(walls: &Table) -> anyhow::Result<HashMap<String, f64>> {
-    let (s, t1) = (string_column(walls, "structure")?, float_column(walls, "t1_s")?);
+fn wall_periods(walls: &Frame) -> anyhow::Result<HashMap<String, f64>> {
+    let (s, t1) = (walls.strs("structure")?, walls.f64s("t1_s")?);
     Ok(s.into_iter().zip(t1).collect())
 }
 
@@ -119,14 +118,14 @@ fn wall_periods(walls: &Table) -> anyhow::Result<HashMap<String, f64>> {
 /// overturning median on p·PGV/(g·tanα) is converted to PGV (m/s) with the block's p and α.
 fn fragilities(from: &Path, skipped: &mut Vec<String>) -> anyhow::Result<Vec<Fragility>> {
     let t = table(from, "fragilities")?;
-    let (s, c, l, im, m) = (string_column(&t, "structure")?, string_column(&t, "configuration")?, string_column(&t, "limit_state")?, string_column(&t, "im_name")?, string_column(&t, "method")?);
+    let (s, c, l, im, m) = (t.strs("structure")?, t.strs("configuration")?, t.strs("limit_state")?, t.strs("im_name")?, t.strs("method")?);
     // with modelling uncertainty (beta_total, median_total: the record-to-record values when the
     // study gives no beta_modelling); the fragilities of every record, not of a methods subset
-    let (median, beta, set) = (float_column(&t, "median_total")?, float_column(&t, "beta_total")?, string_column(&t, "record_set")?);
-    let (edp, capacity, capacity_unit) = (string_column(&t, "edp")?, float_column(&t, "capacity")?, string_column(&t, "capacity_unit")?);
-    let (status, detail) = (string_column(&t, "status")?, string_column(&t, "status_detail")?);
+    let (median, beta, set) = (t.f64s("median_total")?, t.f64s("beta_total")?, t.strs("record_set")?);
+    let (edp, capacity, capacity_unit) = (t.strs("edp")?, t.f64s("capacity")?, t.strs("capacity_unit")?);
+    let (status, detail) = (t.strs("status")?, t.strs("status_detail")?);
     let responses = table(from, "responses")?;
-    let (rs, rc, p, alpha) = (string_column(&responses, "structure")?, string_column(&responses, "configuration")?, float_column(&responses, "p_rad_s")?, float_column(&responses, "alpha_rad")?);
+    let (rs, rc, p, alpha) = (responses.strs("structure")?, responses.strs("configuration")?, responses.f64s("p_rad_s")?, responses.f64s("alpha_rad")?);
     let block: HashMap<(String, String), (f64, f64)> = rs.into_iter().zip(rc).zip(p.into_iter().zip(alpha)).collect();
     let mut out = Vec::new();
     for k in 0..t.num_rows() {
@@ -197,10 +196,10 @@ fn demand_column(demand_type: &str, location: u32, unit: &str) -> DemandColumn {
 fn wall_demands(from: &Path, pga: &HashMap<String, f64>) -> anyhow::Result<DemandSamples> {
     let w = table(from, "wall_responses")?;
     let p = table(from, "wall_storey_peaks")?;
-    let (s, c, r, status) = (string_column(&w, "structure")?, string_column(&w, "configuration")?, string_column(&w, "record_id")?, string_column(&w, "status")?);
-    let (scale, roof, sa, t1, n) = (float_column(&w, "scale_factor")?, float_column(&w, "peak_roof_drift")?, float_column(&w, "sa_t1_g")?, float_column(&w, "t1_s")?, float_column(&w, "n_storeys")?);
-    let (ps, pc, pr, pscale, storey) = (string_column(&p, "structure")?, string_column(&p, "configuration")?, string_column(&p, "record_id")?, float_column(&p, "scale_factor")?, float_column(&p, "storey")?);
-    let (drift, accel) = (float_column(&p, "interstorey_drift")?, float_column(&p, "floor_acceleration_g")?);
+    let (s, c, r, status) = (w.strs("structure")?, w.strs("configuration")?, w.strs("record_id")?, w.strs("status")?);
+    let (scale, roof, sa, t1, n) = (w.f64s("scale_factor")?, w.f64s("peak_roof_drift")?, w.f64s("sa_t1_g")?, w.f64s("t1_s")?, w.f64s("n_storeys")?);
+    let (ps, pc, pr, pscale, storey) = (p.strs("structure")?, p.strs("configuration")?, p.strs("record_id")?, p.f64s("scale_factor")?, p.f64s("storey")?);
+    let (drift, accel) = (p.f64s("interstorey_drift")?, p.f64s("floor_acceleration_g")?);
     let mut peaks = StoreyPeaks::new();
     for k in (0..p.num_rows()).filter(|&k| pscale[k] == 1.0) {
         peaks.entry((&ps[k], &pc[k], &pr[k])).or_default().push((storey[k] as usize, drift[k], accel[k]));
@@ -243,9 +242,9 @@ fn wall_demands(from: &Path, pga: &HashMap<String, f64>) -> anyhow::Result<Deman
 /// Demand columns of the analytical post-tensioned walls (scale-1, completed runs).
 fn analytical_demands(from: &Path, pga: &HashMap<String, f64>) -> anyhow::Result<DemandSamples> {
     let t = table(from, "responses")?;
-    let (s, c, r, model, status) = (string_column(&t, "structure")?, string_column(&t, "configuration")?, string_column(&t, "record_id")?, string_column(&t, "model")?, string_column(&t, "status")?);
-    let (scale, theta, accel) = (float_column(&t, "scale_factor")?, float_column(&t, "peak_rotation_rad")?, float_column(&t, "peak_r_theta_ddot_g")?);
-    let overturned = bool_column(&t, "overturned")?;
+    let (s, c, r, model, status) = (t.strs("structure")?, t.strs("configuration")?, t.strs("record_id")?, t.strs("model")?, t.strs("status")?);
+    let (scale, theta, accel) = (t.f64s("scale_factor")?, t.f64s("peak_rotation_rad")?, t.f64s("peak_r_theta_ddot_g")?);
+    let overturned = t.bools("overturned")?;
     let mut out = DemandSamples::new();
     for i in (0..t.num_rows()).filter(|&i| scale[i] == 1.0 && status[i] == "completed" && !overturned[i] && model[i] == "post_tensioned_wall") {
         let entry = out
@@ -297,11 +296,11 @@ fn level_samples(from: &Path) -> anyhow::Result<Option<Vec<LevelSamples>>> {
         return Ok(None);
     }
     let t = table(from, "stripe_demands")?;
-    let (s, c, model, kind, im, unit) = (string_column(&t, "structure")?, string_column(&t, "configuration")?, string_column(&t, "model")?, string_column(&t, "level_kind")?, string_column(&t, "im_name")?, string_column(&t, "im_unit")?);
-    let (set, record, status, detail) = (string_column(&t, "record_set")?, string_column(&t, "record_id")?, string_column(&t, "status")?, string_column(&t, "status_detail")?);
-    let (rp, mafe, level, n, storey) = (float_column(&t, "return_period_yr")?, float_column(&t, "mafe_per_yr")?, float_column(&t, "im_value")?, float_column(&t, "n_storeys")?, float_column(&t, "storey")?);
-    let (drift, accel, roof, pga, sa, t1) = (float_column(&t, "interstorey_drift")?, float_column(&t, "floor_acceleration_g")?, float_column(&t, "peak_roof_drift")?, float_column(&t, "pga_g")?, float_column(&t, "sa_t1_g")?, float_column(&t, "t1_s")?);
-    let overturned = bool_column(&t, "overturned")?;
+    let (s, c, model, kind, im, unit) = (t.strs("structure")?, t.strs("configuration")?, t.strs("model")?, t.strs("level_kind")?, t.strs("im_name")?, t.strs("im_unit")?);
+    let (set, record, status, detail) = (t.strs("record_set")?, t.strs("record_id")?, t.strs("status")?, t.strs("status_detail")?);
+    let (rp, mafe, level, n, storey) = (t.f64s("return_period_yr")?, t.f64s("mafe_per_yr")?, t.f64s("im_value")?, t.f64s("n_storeys")?, t.f64s("storey")?);
+    let (drift, accel, roof, pga, sa, t1) = (t.f64s("interstorey_drift")?, t.f64s("floor_acceleration_g")?, t.f64s("peak_roof_drift")?, t.f64s("pga_g")?, t.f64s("sa_t1_g")?, t.f64s("t1_s")?);
+    let overturned = t.bools("overturned")?;
     let mut out: Vec<LevelSamples> = Vec::new();
     let mut index: HashMap<(String, String, String, String, u64, u64), usize> = HashMap::new();
     for k in 0..t.num_rows() {
@@ -516,8 +515,8 @@ struct StoreyLimitState {
 /// `fragilities.parquet`, fitted or not: the capacity is a study setting); others on stderr.
 fn storey_limit_states(from: &Path, with_demands: &BTreeSet<String>, skipped: &mut Vec<String>) -> anyhow::Result<Vec<StoreyLimitState>> {
     let t = table(from, "fragilities")?;
-    let (s, l, e, u) = (string_column(&t, "structure")?, string_column(&t, "limit_state")?, string_column(&t, "edp")?, string_column(&t, "capacity_unit")?);
-    let capacity = float_column(&t, "capacity")?;
+    let (s, l, e, u) = (t.strs("structure")?, t.strs("limit_state")?, t.strs("edp")?, t.strs("capacity_unit")?);
+    let capacity = t.f64s("capacity")?;
     let mut seen = BTreeSet::new();
     let mut out = Vec::new();
     for k in 0..t.num_rows() {
@@ -552,7 +551,7 @@ pub fn export_pelicun(from: &Path, to: &Path, capacity_dispersion: f64) -> anyho
     }
     let mut report = ExportReport::default();
     let ims = table(from, "intensity_measures")?;
-    let pga: HashMap<String, f64> = string_column(&ims, "record_id")?.into_iter().zip(float_column(&ims, "pga_g")?).collect();
+    let pga: HashMap<String, f64> = ims.strs("record_id")?.into_iter().zip(ims.f64s("pga_g")?).collect();
     let periods = wall_periods(&table(from, "wall_responses")?)?;
     let mut files = Vec::new();
     let mut demands = wall_demands(from, &pga)?;

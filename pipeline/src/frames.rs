@@ -164,14 +164,27 @@ impl Columns for Frame {
     }
 }
 
+/// An in-memory table (built in a test, or not yet written) read the way [`Frame`] reads its
+/// file: integers as floats, null floats as NaN, null strings as "".
 impl Columns for rockfrag_outputs::Table {
     fn rows(&self) -> usize {
         self.num_rows()
     }
     fn f64s(&self, column: &str) -> anyhow::Result<Vec<f64>> {
-        crate::stages::demand_models_stage::float_column(self, column)
+        use rockfrag_outputs::ColumnData;
+        match self.column(column).map(|c| &c.data) {
+            Some(ColumnData::F64(v)) => Ok(v.clone()),
+            Some(ColumnData::OptF64(v)) => Ok(v.iter().map(|x| x.unwrap_or(f64::NAN)).collect()),
+            Some(ColumnData::U64(v)) => Ok(v.iter().map(|&x| x as f64).collect()),
+            _ => anyhow::bail!("table `{}` has no float column `{column}`", self.name),
+        }
     }
     fn strs(&self, column: &str) -> anyhow::Result<Vec<String>> {
-        crate::stages::demand_models_stage::string_column(self, column)
+        use rockfrag_outputs::ColumnData;
+        match self.column(column).map(|c| &c.data) {
+            Some(ColumnData::Str(v)) => Ok(v.clone()),
+            Some(ColumnData::OptStr(v)) => Ok(v.iter().map(|x| x.clone().unwrap_or_default()).collect()),
+            _ => anyhow::bail!("table `{}` has no string column `{column}`", self.name),
+        }
     }
 }

@@ -39,7 +39,7 @@ pub struct RunOptions {
 /// name goes to `left`), the stage's report otherwise.
 fn unless_left(r: anyhow::Result<StageReport>, name: &str, left: &mut Vec<String>) -> anyhow::Result<Option<StageReport>> {
     match r {
-        Err(e) if e.chain().any(|c| c.is::<crate::shard::LeftToOtherShards>()) => {
+        Err(e) if crate::shard::is_left(&e) => {
             left.push(name.to_owned());
             Ok(None)
         }
@@ -449,8 +449,9 @@ fn run_responses(ctx: &StageContext<'_>, plan: &plan::StatisticsPlan, run_state:
     let wrote = write_stage(ctx.out, run_state, ResponsesStage::NAME, plan.responses.clone(), || {
         let units = units_of(ctx.records, ctx.inputs);
         let mut rows: Vec<ResponseRow> = Vec::new();
+        let mut tally = crate::shard::LeftTally::default();
         for stage in &stages {
-            let (values, c) = execute(stage, &units, ctx.cache, ctx.progress)?;
+            let Some((values, c)) = tally.take(execute(stage, &units, ctx.cache, ctx.progress))? else { continue };
             counts.cached += c.cached;
             counts.computed += c.computed;
             for (s, (_, runs)) in ctx.records.selected.iter().zip(values) {
@@ -460,6 +461,7 @@ fn run_responses(ctx: &StageContext<'_>, plan: &plan::StatisticsPlan, run_state:
                 }));
             }
         }
+        tally.finish()?;
         Ok(vec![responses_table(&rows)])
     })?;
     Ok(StageReport { name: ResponsesStage::NAME, wrote, counts })
@@ -472,11 +474,12 @@ fn run_wall_responses(ctx: &StageContext<'_>, plan: &plan::StatisticsPlan, run_s
     let mut counts = ExecutionCounts::default();
     let wrote = write_stage(ctx.out, run_state, WallResponsesStage::NAME, plan.wall_responses.clone(), || {
         let mut rows: Vec<WallResponseRow> = Vec::new();
+        let mut tally = crate::shard::LeftTally::default();
         for wall in &ctx.study.walls {
             let stage = WallResponsesStage::new(wall.clone());
             let subset = plan::limited(ctx.records, wall.max_records);
             let units = units_of(&subset, ctx.inputs);
-            let (values, c) = execute(&stage, &units, ctx.cache, ctx.progress)?;
+            let Some((values, c)) = tally.take(execute(&stage, &units, ctx.cache, ctx.progress))? else { continue };
             counts.cached += c.cached;
             counts.computed += c.computed;
             for (s, (_, runs)) in subset.selected.iter().zip(values) {
@@ -486,6 +489,7 @@ fn run_wall_responses(ctx: &StageContext<'_>, plan: &plan::StatisticsPlan, run_s
                 }));
             }
         }
+        tally.finish()?;
         Ok(vec![wall_responses_table(&rows), wall_storey_peaks_table(&rows)])
     })?;
     Ok(StageReport { name: WallResponsesStage::NAME, wrote, counts })

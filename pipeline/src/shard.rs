@@ -84,6 +84,43 @@ impl std::fmt::Display for LeftToOtherShards {
 
 impl std::error::Error for LeftToOtherShards {}
 
+/// Whether `e` (or an error it wraps) is [`LeftToOtherShards`].
+pub fn is_left(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| c.is::<LeftToOtherShards>())
+}
+
+/// The lists of a stage (one per structure) run in turn: in a shard, a list with units left to
+/// other shards does not stop the next lists (each shard must reach all its units); the stage
+/// still ends with [`LeftToOtherShards`] after the last list.
+#[derive(Debug, Default)]
+pub struct LeftTally {
+    left: Option<LeftToOtherShards>,
+}
+
+impl LeftTally {
+    /// `Ok(None)` for a list left (partly) to other shards, the list's result otherwise.
+    pub fn take<T>(&mut self, result: anyhow::Result<T>) -> anyhow::Result<Option<T>> {
+        match result {
+            Err(e) if is_left(&e) => {
+                let units = e.chain().find_map(|c| c.downcast_ref::<LeftToOtherShards>()).map_or(0, |l| l.units);
+                let stage = e.chain().find_map(|c| c.downcast_ref::<LeftToOtherShards>()).map(|l| l.stage.clone()).unwrap_or_default();
+                let entry = self.left.get_or_insert(LeftToOtherShards { stage, units: 0 });
+                entry.units += units;
+                Ok(None)
+            }
+            r => r.map(Some),
+        }
+    }
+
+    /// `Err(LeftToOtherShards)` when any list was left.
+    pub fn finish(self) -> anyhow::Result<()> {
+        match self.left {
+            Some(l) => Err(l.into()),
+            None => Ok(()),
+        }
+    }
+}
+
 /// FNV-1a of a text (a stable, platform-independent offset).
 fn offset_of(text: &str) -> usize {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;

@@ -9,7 +9,6 @@
 use crate::study::G;
 use rockfrag_cloud::{fit_power_law, CloudPoint, ExclusionReason};
 use rockfrag_outputs::tables::demand_models::DemandModelRow;
-use rockfrag_outputs::{ColumnData, Table};
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
 
@@ -18,36 +17,6 @@ pub const NAME: &str = "demand_models";
 /// Code version.
 /// (3: `edp_unit`, `a_unit`, `im_name`.)
 pub const VERSION: u32 = 3;
-
-/// A column of an in-memory table as floats (NaN for nulls), or an error naming it.
-///
-/// Legacy: the run's statistics, summary and plots read their tables with polars
-/// (`crate::frames`); only `export.rs` still uses these three readers (issue 13 §2, to move).
-pub fn float_column(t: &Table, name: &str) -> anyhow::Result<Vec<f64>> {
-    match t.column(name).map(|c| &c.data) {
-        Some(ColumnData::F64(v)) => Ok(v.clone()),
-        Some(ColumnData::OptF64(v)) => Ok(v.iter().map(|x| x.unwrap_or(f64::NAN)).collect()),
-        Some(ColumnData::U64(v)) => Ok(v.iter().map(|&x| x as f64).collect()),
-        _ => anyhow::bail!("table `{}` has no float column `{name}`", t.name),
-    }
-}
-
-/// A column of a table as strings, or an error naming it.
-pub fn string_column(t: &Table, name: &str) -> anyhow::Result<Vec<String>> {
-    match t.column(name).map(|c| &c.data) {
-        Some(ColumnData::Str(v)) => Ok(v.clone()),
-        Some(ColumnData::OptStr(v)) => Ok(v.iter().map(|x| x.clone().unwrap_or_default()).collect()),
-        _ => anyhow::bail!("table `{}` has no string column `{name}`", t.name),
-    }
-}
-
-/// A boolean column, or an error naming it.
-pub fn bool_column(t: &Table, name: &str) -> anyhow::Result<Vec<bool>> {
-    match t.column(name).map(|c| &c.data) {
-        Some(ColumnData::Bool(v)) => Ok(v.clone()),
-        _ => anyhow::bail!("table `{}` has no boolean column `{name}`", t.name),
-    }
-}
 
 /// One analytical run with its IMs, as the statistics stages see it.
 #[derive(Debug, Clone)]

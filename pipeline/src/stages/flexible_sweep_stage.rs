@@ -426,12 +426,13 @@ pub fn tables(
 ) -> anyhow::Result<(Vec<rockfrag_outputs::Table>, super::ExecutionCounts)> {
     let mut counts = super::ExecutionCounts::default();
     let mut rows = Vec::new();
+    let mut tally = crate::shard::LeftTally::default();
     for sweep in &study.flexible_sweeps {
         let stage = FlexibleSweepStage { sweep: sweep.clone() };
         let subset = sweep.records(records);
         let units: Vec<super::Unit<'_>> =
             subset.selected.iter().map(|s| super::Unit { record_id: &s.record_id, upstream_key: &s.unit_key, input: &inputs[s.input] }).collect();
-        let (values, c) = super::execute(&stage, &units, cache, progress)?;
+        let Some((values, c)) = tally.take(super::execute(&stage, &units, cache, progress))? else { continue };
         counts.cached += c.cached;
         counts.computed += c.computed;
         for (s, (_, runs)) in subset.selected.iter().zip(values) {
@@ -442,5 +443,6 @@ pub fn tables(
             }));
         }
     }
+    tally.finish()?;
     Ok((vec![rockfrag_outputs::tables::flexible_responses::flexible_responses_table(&rows)], counts))
 }

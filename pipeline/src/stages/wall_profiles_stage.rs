@@ -313,6 +313,7 @@ pub fn tables(
     let mut designs: BTreeMap<String, Option<rockfrag_design::WallDesign>> = BTreeMap::new();
     let (mut selection_rows, mut record_rows, mut profile_rows) = (Vec::new(), Vec::new(), Vec::new());
     let mut counts = ExecutionCounts::default();
+    let mut tally = crate::shard::LeftTally::default();
     for p in &profiles.walls {
         let wall = wall_of(study, &p.wall)?;
         // buildings with the same target spectrum (the three thesis buildings share their site)
@@ -367,7 +368,7 @@ pub fn tables(
             .collect::<anyhow::Result<_>>()?;
         let units: Vec<Unit<'_>> = selected.iter().map(|s| Unit { record_id: &s.record_id, upstream_key: &s.unit_key, input: &inputs[s.input] }).collect();
         let stage = WallProfileRuns::new(wall.clone());
-        let (values, c) = execute(&stage, &units, cache, progress)?;
+        let Some((values, c)) = tally.take(execute(&stage, &units, cache, progress))? else { continue };
         counts.cached += c.cached;
         counts.computed += c.computed;
         let runs: Vec<(&str, Vec<ProfileRun>)> = selected.iter().zip(values).map(|(s, (_, v))| (s.record_id.as_str(), v)).collect();
@@ -423,6 +424,7 @@ pub fn tables(
             }
         }
     }
+    tally.finish()?;
     Ok((
         vec![t::wall_selection_table(&selection_rows), t::wall_profile_records_table(&record_rows), t::wall_profiles_table(&profile_rows)],
         counts,
