@@ -63,8 +63,10 @@ fn marker(out: &Path, wave: u32, task: usize) -> serde_json::Value {
     serde_json::from_slice(&std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))).unwrap()
 }
 
-/// Units of every stage folder of the cache, each checked to be whole JSON.
-fn cache_units(out: &Path) -> usize {
+/// Units of every stage folder of the cache, each checked to be whole JSON. A writer killed
+/// mid-write (a cancelled task) may leave its temporary file (`.<key>.json.tmp-<pid>-<n>`): it is
+/// never read as a unit, and allowed only with `killed_writers`.
+fn cache_units(out: &Path, killed_writers: bool) -> usize {
     let mut n = 0;
     let root = out.join(".rockfrag/cache");
     for stage in std::fs::read_dir(&root).unwrap().flatten() {
@@ -72,7 +74,10 @@ fn cache_units(out: &Path) -> usize {
             for e in std::fs::read_dir(shard.path()).unwrap().flatten() {
                 let p = e.path();
                 let name = p.file_name().unwrap().to_string_lossy().into_owned();
-                assert!(!name.starts_with('.'), "a temporary file was left in the cache: {}", p.display());
+                if name.starts_with('.') {
+                    assert!(killed_writers && name.contains(".tmp-"), "a temporary file was left in the cache: {}", p.display());
+                    continue;
+                }
                 let bytes = std::fs::read(&p).unwrap();
                 serde_json::from_slice::<serde_json::Value>(&bytes).unwrap_or_else(|e| panic!("corrupt unit {}: {e}", p.display()));
                 n += 1;
@@ -120,7 +125,7 @@ fn sharded_slurm_run_equals_local_run_and_survives_a_cancelled_task() {
     for line in merge_log.lines().filter(|l| l.contains(" written (")) {
         assert!(line.contains("(0 computed") || line.contains("fragilities") || line.contains("demand_models") || line.contains("hazard"), "the merge computed units: {line}\n{merge_log}");
     }
-    let units_once = cache_units(&out);
+    let units_once = cache_units(&out, false);
 
     // 2. cancel a running task of wave 0, then resubmit
     let out2 = tmp.path().join("slurm-cancelled");
@@ -158,7 +163,7 @@ fn sharded_slurm_run_equals_local_run_and_survives_a_cancelled_task() {
     assert_eq!(m["state"], "completed", "{m}");
     assert!(m["counts"]["computed"].as_u64().unwrap() > 0, "the cancelled task's missing units are computed again: {m}");
     assert_same_outputs(&reference, &out2, "cancelled and resubmitted Slurm run");
-    assert_eq!(cache_units(&out2), units_once, "the same units as an uninterrupted sharded run");
+    assert_eq!(cache_units(&out2, true), units_once, "the same units as an uninterrupted sharded run");
 
     // 3. two shards of one wave (and a duplicate of one of them) at once on one cache folder
     let out3 = tmp.path().join("concurrent");
@@ -172,7 +177,7 @@ fn sharded_slurm_run_equals_local_run_and_survives_a_cancelled_task() {
     for mut c in children {
         assert!(c.wait().unwrap().success());
     }
-    cache_units(&out3);
+    cache_units(&out3, false);
     let o = rockfrag(&["run", "--out", out3.to_str().unwrap(), "--wall-records", WALL_RECORDS, "-q"]);
     assert!(o.status.success(), "{:?}", text(&o));
     assert_same_outputs(&reference, &out3, "two concurrent shards, then a plain run");

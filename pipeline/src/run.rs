@@ -403,7 +403,7 @@ fn run_into(study: &Study, options: &RunOptions, out: &Path, cache: Cache) -> an
         if share.is_some() {
             // wave 1 of a shard: this shard's record traces of the fragility methods, into the
             // cache; the fits are the merge's
-            crate::stages::fragilities_stage::limit_states(study, joined_runs(out, &mut runs)?, &records, &inputs, &cache)?;
+            crate::stages::fragilities_stage::limit_states(study, joined_runs(out, &mut runs)?, &records, &inputs, &cache, &options.progress)?;
             return Ok(RunReport { inputs: inputs.len(), selected: records.selected.len(), rejected, missing, stages, left_to_other_shards: left });
         }
         stages.push(run_demand_models(&plan, out, &mut run_state, &mut runs)?);
@@ -545,7 +545,7 @@ fn run_fragilities(ctx: &StageContext<'_>, plan: &plan::StatisticsPlan, run_stat
     let wrote = write_stage(ctx.out, run_state, fr::NAME, plan.fragilities.clone(), || {
         let runs = joined_runs(ctx.out, runs)?;
         let mut rows = fr::overturning(runs);
-        let out = fr::limit_states(ctx.study, runs, ctx.records, ctx.inputs, ctx.cache)?;
+        let out = fr::limit_states(ctx.study, runs, ctx.records, ctx.inputs, ctx.cache, ctx.progress)?;
         rows.extend(out.tables.fragilities);
         let stripe_demands = crate::stages::stripe_demands::stripe_demands(ctx.study, runs, ctx.records, ctx.inputs, ctx.cache)?;
         computed = out.tables.points.len();

@@ -156,7 +156,7 @@ pub fn overturning(runs: &[Run]) -> Vec<FragilityRow> {
 /// Cloud, cloud-to-IDA and (on `[fragility_methods]` structures) every other fragility method of
 /// the study's limit states, with every rerun, the method comparison and the vulnerability
 /// functions.
-pub fn limit_states(study: &Study, runs: &[Run], records: &RecordsPlan, inputs: &[InputFile], cache: &Cache) -> anyhow::Result<FragilityOutputs> {
+pub fn limit_states(study: &Study, runs: &[Run], records: &RecordsPlan, inputs: &[InputFile], cache: &Cache, progress: &crate::progress::Progress) -> anyhow::Result<FragilityOutputs> {
     let selected: HashMap<&str, &SelectedRecord> = records.selected.iter().map(|s| (s.record_id.as_str(), s)).collect();
     let mut subjects = Vec::new();
     for structure in study.structures.iter().filter(|s| !s.limit_states.is_empty()) {
@@ -181,14 +181,19 @@ pub fn limit_states(study: &Study, runs: &[Run], records: &RecordsPlan, inputs: 
             }
         }
     }
+    // progress per structure × configuration × limit state (its record traces)
+    let bar = progress.bar(NAME, tasks.len());
     let results: Vec<anyhow::Result<MethodOutputs>> = tasks
         .par_iter()
         .map(|(subject, index, c, group, ls)| {
             let built = subject.build(*index)?;
             let runner = RecordRunner { subject, index: *index, configuration: c, built: &built, group, selected: &selected, inputs, cache };
-            limit_state(study, &runner, ls)
+            let out = limit_state(study, &runner, ls);
+            bar.inc(1);
+            out
         })
         .collect();
+    bar.finish_and_clear();
     let mut out = FragilityOutputs::default();
     for r in results {
         out.tables.extend(r?);
