@@ -180,7 +180,7 @@ pub fn execute<S: PerRecordStage>(
     let share = cache.share();
     // the unit list's name for the shard partition: the stage and its parameters (one list
     // per structure of a stage)
-    let list = format!("{}:{}", S::NAME, crate::hash::sha256_hex(stage.params().to_string().as_bytes()));
+    let list = share.map(|_| format!("{}:{}", S::NAME, crate::hash::sha256_hex(stage.params().to_string().as_bytes()))).unwrap_or_default();
     let results: Vec<anyhow::Result<Option<(String, S::Output, bool)>>> = units
         .par_iter()
         .enumerate()

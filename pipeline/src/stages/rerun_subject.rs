@@ -165,15 +165,16 @@ impl RecordRunner<'_> {
         let record_id = &self.group[i].record_id;
         let scale_key = format!("{:016x}", scale.to_bits());
         let owned = |stage: &str, key: &str| {
-            let hit = self.cache.contains(stage, key);
-            if let Some(s) = self.cache.share() {
-                match (hit, self.owns(i)) {
-                    (true, _) => s.cached(),
-                    (false, true) => s.computed(),
-                    (false, false) => s.left(),
+            let Some(s) = self.cache.share() else { return true };
+            match (self.cache.contains(stage, key), self.owns(i)) {
+                (true, _) => s.cached(),
+                (false, true) => s.computed(),
+                (false, false) => {
+                    s.left();
+                    return false;
                 }
             }
-            hit || self.owns(i)
+            true
         };
         match (self.subject, self.built) {
             (Subject::Analytical { structure, settings, params }, Built::Analytical(model)) => {
