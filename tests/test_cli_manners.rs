@@ -3,7 +3,7 @@
 //!
 //! Reference values: a pipe whose read end is closed before the command writes (so every write
 //! fails with EPIPE); the stage `NAME`/`VERSION` constants read from the sources
-//! `pipeline/src/stages/*.rs` and `pipeline/src/run.rs` (independent of the `GRAPH` the binary
+//! `pipeline/src/stages/*.rs` (independent of the `GRAPH` the binary
 //! prints from); `pipeline/SCHEMAS.md` as committed. Exact comparisons, no tolerance.
 mod common;
 use common::*;
@@ -39,7 +39,7 @@ fn a_closed_stdout_pipe_ends_every_command_quietly() {
 }
 
 /// (name, version) of every stage, from the sources: a `NAME … = "x"` literal followed by the
-/// next `VERSION: u32 = N` in the same file, and the hazard stage of run.rs.
+/// next `VERSION: u32 = N` in the same file (one stage per file).
 fn stage_versions_from_sources() -> Vec<(String, u32)> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let mut found = Vec::new();
@@ -54,9 +54,6 @@ fn stage_versions_from_sources() -> Vec<(String, u32)> {
         let digits: String = src[v_at..].chars().take_while(|c| c.is_ascii_digit()).collect();
         found.push((name, digits.parse().unwrap()));
     }
-    let run = std::fs::read_to_string(root.join("run.rs")).unwrap();
-    let v_at = run.find("HAZARD_VERSION: u32 = ").unwrap() + "HAZARD_VERSION: u32 = ".len();
-    found.push(("hazard".into(), run[v_at..].chars().take_while(|c| c.is_ascii_digit()).collect::<String>().parse().unwrap()));
     found
 }
 
@@ -81,7 +78,7 @@ fn version_lists_every_stage_code_version() {
     sorted.sort();
     assert_eq!(sorted, expected, "--version must list exactly the stages and their VERSION constants");
     // the order is the stage graph's
-    assert_eq!(listed.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>(), rockfrag::stages::GRAPH.iter().map(|n| n.name).collect::<Vec<_>>());
+    assert_eq!(listed.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>(), rockfrag::stages::GRAPH.iter().map(|n| n.name()).collect::<Vec<_>>());
     let sha = rockfrag::plan::catalogue_sha256();
     assert!(stdout.contains(&format!("pulse-like catalogue sha256: {sha}")), "{stdout}");
 }

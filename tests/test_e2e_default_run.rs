@@ -45,7 +45,9 @@ fn manifest_rows_with_rsn(rsns: &[u32]) -> usize {
 fn default_run_writes_all_tables_with_units_and_reruns_for_free() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("out");
+    let started = std::time::Instant::now();
     let o = rockfrag(&["run", "--out", out.to_str().unwrap(), "--wall-records", "0", "-q"]);
+    let wall_clock = started.elapsed().as_secs_f64();
     let (stdout, stderr) = text(&o);
     assert!(o.status.success(), "run failed: {stdout}\n{stderr}");
 
@@ -83,6 +85,11 @@ fn default_run_writes_all_tables_with_units_and_reruns_for_free() {
     assert!(inputs.iter().all(|i| i["sha256"].as_str().unwrap().len() == 64));
     // every table of these stages is listed (other stages of the default study add theirs)
     let listed: Vec<&str> = manifest["tables"].as_array().unwrap().iter().map(|t| t["file"].as_str().unwrap()).collect();
+    // every stage's time is recorded (issue 14); the stages run one after the other inside the
+    // process, so their sum cannot exceed the process' wall-clock time measured here (exact bound)
+    let seconds: Vec<f64> = manifest["stages"].as_array().unwrap().iter().map(|s| s["seconds"].as_f64().unwrap_or_else(|| panic!("no seconds: {s}"))).collect();
+    assert!(seconds.iter().all(|t| t.is_finite() && *t >= 0.0), "{seconds:?}");
+    assert!(seconds.iter().sum::<f64>() <= wall_clock, "{seconds:?} vs {wall_clock} s");
     for t in ["records", "rejected_records", "intensity_measures", "spectra", "responses", "flexible_responses", "wall_responses", "wall_storey_peaks", "demand_models", "fragilities", "ida_points", "ida_capacities"] {
         assert!(listed.contains(&format!("{t}.parquet").as_str()), "{t} missing from {listed:?}");
     }
@@ -125,17 +132,20 @@ fn default_run_writes_all_tables_with_units_and_reruns_for_free() {
         assert!((t_uni[i] - want).abs() <= 1e-12 * want.max(1e-3), "{} {}: {} vs {want}", structure[i], record[i], t_uni[i]);
     }
 
-    // second run: nothing to do, nothing rewritten
+    // second run: nothing to do, nothing rewritten (the manifest, timings included, untouched)
     let before = published(&out);
+    let manifest_bytes = std::fs::read(out.join("manifest.json")).unwrap();
     let o = rockfrag(&["run", "--out", out.to_str().unwrap(), "--wall-records", "0", "-q"]);
     let (stdout, _) = text(&o);
     assert!(o.status.success());
     // records, ims, spectra, flexible_sweeps, responses, wall_responses, wall_profiles, demand_models, fragilities
     assert_eq!(stdout.matches("fresh (nothing to do)").count(), 9, "{stdout}");
     assert_eq!(published(&out), before);
+    assert_eq!(std::fs::read(out.join("manifest.json")).unwrap(), manifest_bytes);
     let o = rockfrag(&["status", "--out", out.to_str().unwrap(), "--wall-records", "0"]);
     let (stdout, _) = text(&o);
     assert_eq!(stdout.matches(" fresh").count(), 9, "{stdout}");
+    assert_eq!(stdout.matches("[last written in ").count(), 9, "every stage's last time is shown: {stdout}");
 }
 
 #[test]

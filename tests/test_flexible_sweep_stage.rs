@@ -76,7 +76,7 @@ fn stage_rows_equal_rockfrag_simulate_of_the_same_case() {
     assert_eq!(wn, [5.0, 20.0, 5.0, 20.0]);
     let rtol = 1e-9f64;
     // the run lasts the record plus the default 10 s of still ground (same f64 arithmetic)
-    let duration = (n - 1) as f64 * rec.dt + rockfrag::stages::flexible_sweep_stage::DEFAULT_FREE_ROCKING_S;
+    let duration = (n - 1) as f64 * rec.dt + rockfrag::stages::flexible_sweeps_stage::DEFAULT_FREE_ROCKING_S;
     for k in 0..t.num_rows() {
         let inerter_lines = if inerter[k] == "none" { String::new() } else { format!("inerter = {:?}\nsigma = {:?}\n", inerter[k], sigma[k]) };
         let case = format!(
@@ -117,7 +117,7 @@ fn stage_rows_equal_rockfrag_simulate_of_the_same_case() {
     // the summary section names the missing Table 5.1 record (RSN 529) and every run group
     let s = rockfrag::study::Study::load(&study).unwrap();
     let mut md = String::new();
-    rockfrag::stages::flexible_sweep_stage::summary_section(&s.flexible_sweeps, &out, &mut md).unwrap();
+    rockfrag::stages::flexible_sweeps_stage::summary_section(&s.flexible_sweeps, &out, &mut md).unwrap();
     assert!(md.contains("RSN 529"), "{md}");
     assert_eq!(md.matches(&format!("| {} |", RECORD.trim_end_matches(".AT2"))).count(), 2, "{md}");
 
@@ -170,7 +170,7 @@ free_rocking_s = 0.0
     assert!(rigid.uplifted && !rigid.overturned, "{rigid:?}");
     let mut errors = Vec::new();
     for &ratio in &sweep.omega_n_over_p {
-        let row = rockfrag::stages::flexible_sweep_stage::run_one(sweep, &sweep.configurations[0], ratio, &record).unwrap();
+        let row = rockfrag::stages::flexible_sweeps_stage::run_one(sweep, &sweep.configurations[0], ratio, &record).unwrap();
         assert_eq!(row.status, "completed", "{row:?}");
         let e = (row.peak_rotation_rad - rigid.peak_rotation_rad).abs() / rigid.peak_rotation_rad;
         eprintln!(
@@ -205,7 +205,7 @@ fn regression_oscillator_still_toppling_when_the_record_ends_is_overturned() {
         let s = &study.flexible_sweeps[0];
         let ratio = s.omega_n_over_p[2];
         assert!((ratio - 3.1676).abs() < 1e-4);
-        let row = rockfrag::stages::flexible_sweep_stage::run_one(s, &s.configurations[0], ratio, &record).unwrap();
+        let row = rockfrag::stages::flexible_sweeps_stage::run_one(s, &s.configurations[0], ratio, &record).unwrap();
         assert_eq!(row.overturned, overturned, "{free:?}: {row:?}");
         if !overturned {
             assert!((row.peak_rotation_rad - 1.368).abs() < 1e-3, "{row:?}");
@@ -226,7 +226,7 @@ fn regression_clutched_run_completes_through_the_end_of_the_record() {
     let record = rockfrag_records::read_file(&shipped().join("RSN879_LANDERS_LCN260.AT2.gz")).unwrap();
     let ratio = s.omega_n_over_p[5];
     assert!((ratio - 6.3139).abs() < 1e-4);
-    let row = rockfrag::stages::flexible_sweep_stage::run_one(s, &s.configurations[0], ratio, &record).unwrap();
+    let row = rockfrag::stages::flexible_sweeps_stage::run_one(s, &s.configurations[0], ratio, &record).unwrap();
     assert_eq!(row.status, "completed", "{row:?}");
     assert!(!row.overturned);
 }

@@ -27,7 +27,10 @@ fn outputs(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
             if p.is_dir() {
                 walk(root, &p, out);
             } else {
-                out.insert(p.strip_prefix(root).unwrap().to_path_buf(), std::fs::read(&p).unwrap());
+                let bytes = std::fs::read(&p).unwrap();
+                // the stage timings are the one field of the manifest that differs between runs
+                let bytes = if name == "manifest.json" { common::without_timings(&bytes) } else { bytes };
+                out.insert(p.strip_prefix(root).unwrap().to_path_buf(), bytes);
             }
         }
     }

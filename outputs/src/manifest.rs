@@ -29,6 +29,11 @@ pub struct StageEntry {
     pub version: u32,
     /// Content hash of version, parameters and upstream keys (hex).
     pub key: String,
+    /// Wall-clock seconds the stage took when it last wrote its tables (absent for a manifest
+    /// written before timings were recorded). The one field of the manifest that differs
+    /// between two runs of the same study.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seconds: Option<f64>,
 }
 
 /// One table written by the run.

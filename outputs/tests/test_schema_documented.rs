@@ -237,7 +237,7 @@ fn every_manifest_field_is_documented() {
         study_sha256: "ab".into(),
         parameters: serde_json::json!({"selection": {}}),
         versions: BTreeMap::from([("rockfrag".to_owned(), "0.1.0".to_owned())]),
-        stages: vec![StageEntry { name: "ims".into(), version: 1, key: "k".into() }],
+        stages: vec![StageEntry { name: "ims".into(), version: 1, key: "k".into(), seconds: Some(1.5) }],
         inputs: vec![InputEntry { file: "a.AT2".into(), sha256: "h".into(), bytes: 10, status: "used".into() }],
         tables: vec![TableEntry { file: "t.parquet".into(), rows: 1, sha256: "h".into(), stage_key: "k".into() }],
     };

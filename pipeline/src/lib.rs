@@ -10,7 +10,7 @@
 //! * [`study::Study`] — a TOML study file, resolved (paths, period grids, uplift thresholds of
 //!   thesis eq 3.1 and 4.21 computed from the structure they belong to).
 //! * [`stages::GRAPH`] — the stage graph (`records → ims`, `records → spectra`), and the
-//!   [`stages::PerRecordStage`] trait with its parallel, cache-first executor.
+//!   [`stages::PerRecordUnits`] trait with its parallel, cache-first executor.
 //! * [`cache::Cache`] — content-addressed per-record results under `<out>/.rockfrag/cache`.
 //! * [`state::RunState`] — what each stage last wrote under which key (`status` reads it).
 //! * [`run::run`], [`status::status`], [`bench::bench`] — the commands.

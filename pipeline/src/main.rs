@@ -412,7 +412,10 @@ fn real_main(cli: Cli) -> anyhow::Result<()> {
                 study.limit_wall_records(n);
             }
             for s in rockfrag::status::status(&study, &out)? {
-                let units = s.units.map(|(done, all)| format!(" ({done}/{all} units cached, {} missing)", all - done)).unwrap_or_default();
+                let mut units = s.units.map(|(done, all)| format!(" ({done}/{all} units cached, {} missing)", all - done)).unwrap_or_default();
+                if let Some(t) = s.seconds {
+                    units.push_str(&format!(" [last written in {}]", rockfrag::progress::duration_text(t)));
+                }
                 if s.is_fresh() {
                     outln!("{:<8} fresh{units}", s.name)?;
                 } else {

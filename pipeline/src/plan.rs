@@ -1,7 +1,9 @@
-//! Stage keys of a study, computed without doing the work (shared by `run` and `status`).
+//! The planner: every stage's expected state (key, parameters, units) computed without doing
+//! the work — shared by a plain run, a shard of any wave and `rockfrag status`, so all three
+//! agree on what is fresh — and why a stage is stale.
 use crate::hash::{sha256_hex, stage_key};
 use crate::inputs::InputFile;
-use crate::stages::{unit_key, PerRecordStage, RecordSummary, RecordsStage};
+use crate::stages::{unit_key, PerRecordUnits, PlanContext, RecordSummary, RecordsStage, Stage, GRAPH};
 use crate::state::{OutputState, RunState, StageState};
 use crate::study::Study;
 use rockfrag_catalogue::{orientation_of, Catalogue, MatchOutcome, Orientation};
@@ -100,12 +102,13 @@ pub fn plan_records(study: &Study, catalogue: &Catalogue, inputs: &[InputFile], 
             upstream: BTreeMap::new(),
             units,
             outputs: BTreeMap::new(),
+            seconds: None,
         },
     }
 }
 
 /// Plan a per-record stage over the selected records.
-pub fn plan_per_record<S: PerRecordStage>(stage: &S, records: &RecordsPlan) -> (Vec<String>, StageState) {
+pub fn plan_per_record<S: PerRecordUnits>(stage: &S, records: &RecordsPlan) -> (Vec<String>, StageState) {
     let unit_keys: Vec<String> = records.selected.iter().map(|s| unit_key(stage, &s.unit_key)).collect();
     let units: BTreeMap<String, String> = records
         .selected
@@ -124,6 +127,7 @@ pub fn plan_per_record<S: PerRecordStage>(stage: &S, records: &RecordsPlan) -> (
         upstream: BTreeMap::from([(RecordsStage::NAME.to_owned(), records.state.key.clone())]),
         units,
         outputs: BTreeMap::new(),
+        seconds: None,
     };
     (unit_keys, state)
 }
@@ -223,7 +227,7 @@ pub fn stale_reasons(name: &str, new: &StageState, state: &RunState, out: &Path,
 /// Plan a stage made of one per-record stage per structure, each over its own records (`parts`:
 /// structure name, stage, records), combined into one stage state (units keyed
 /// `structure/record_id`).
-pub fn plan_structures<S: PerRecordStage>(parts: &[(&str, &S, &RecordsPlan)], records: &RecordsPlan) -> StageState {
+pub fn plan_structures<S: PerRecordUnits>(parts: &[(&str, &S, &RecordsPlan)], records: &RecordsPlan) -> StageState {
     let mut units = BTreeMap::new();
     let mut params = serde_json::Map::new();
     for (name, stage, subset) in parts {
@@ -244,6 +248,7 @@ pub fn plan_structures<S: PerRecordStage>(parts: &[(&str, &S, &RecordsPlan)], re
         upstream: BTreeMap::from([(RecordsStage::NAME.to_owned(), records.state.key.clone())]),
         units,
         outputs: BTreeMap::new(),
+        seconds: None,
     }
 }
 
@@ -256,48 +261,40 @@ pub fn limited(records: &RecordsPlan, max: Option<usize>) -> RecordsPlan {
     subset
 }
 
-/// The statistics stages of a study, planned: both response stages, the demand models, the
-/// fragilities and (with a hazard curve) the hazard stage.
-#[derive(Debug, Clone)]
-pub struct StatisticsPlan {
-    /// Analytical structures.
-    pub responses: StageState,
-    /// Fibre walls.
-    pub wall_responses: StageState,
-    /// Demand models.
-    pub demand_models: StageState,
-    /// Fragilities.
-    pub fragilities: StageState,
-    /// Hazard (with a `[hazard]` curve).
-    pub hazard: Option<StageState>,
+/// Every stage of a study, planned (the expected state of each, in graph order): what a plain
+/// run, a shard and `rockfrag status` compare with the recorded states.
+#[derive(Debug, Default)]
+pub struct Planned {
+    stages: Vec<(&'static dyn Stage, StageState)>,
 }
 
-/// Plan the statistics stages of `study` (shared by `run` and `status`).
-pub fn plan_statistics(study: &Study, records: &RecordsPlan, ims: &StageState) -> anyhow::Result<StatisticsPlan> {
-    use crate::stages::{demand_models_stage as dm, fragilities_stage as fr, ResponsesStage, WallResponsesStage};
-    let analytical: Vec<ResponsesStage> = study.structures.iter().map(|s| ResponsesStage { structure: s.clone() }).collect();
-    let parts: Vec<(&str, &ResponsesStage, &RecordsPlan)> = analytical.iter().map(|s| (s.structure.name.as_str(), s, records)).collect();
-    let responses = plan_structures(&parts, records);
-    let walls: Vec<(WallResponsesStage, RecordsPlan)> = study
-        .walls
-        .iter()
-        .map(|w| (WallResponsesStage::new(w.clone()), limited(records, w.max_records)))
-        .collect();
-    let parts: Vec<(&str, &WallResponsesStage, &RecordsPlan)> = walls.iter().map(|(s, r)| (s.wall.name.as_str(), s, r)).collect();
-    let wall_responses = plan_structures(&parts, records);
-    let upstream = [(ResponsesStage::NAME, &responses), (WallResponsesStage::NAME, &wall_responses), (crate::stages::ImsStage::NAME, ims)];
-    let demand_models = plan_aggregate(dm::NAME, dm::VERSION, serde_json::json!({}), &upstream);
-    let fragilities = plan_aggregate(fr::NAME, fr::VERSION, crate::run::fragilities_params(study), &upstream);
-    let hazard = match &study.hazard {
-        Some(h) => Some(plan_aggregate(
-            crate::run::HAZARD_STAGE,
-            crate::run::HAZARD_VERSION,
-            crate::run::hazard_params(h, study),
-            &[(fr::NAME, &fragilities), (dm::NAME, &demand_models)],
-        )),
-        None => None,
-    };
-    Ok(StatisticsPlan { responses, wall_responses, demand_models, fragilities, hazard })
+impl Planned {
+    /// The planned stages, in graph order.
+    pub fn iter(&self) -> impl Iterator<Item = (&'static dyn Stage, &StageState)> {
+        self.stages.iter().map(|(s, st)| (*s, st))
+    }
+
+    /// The planned state of stage `name`, if the study has it.
+    pub fn get(&self, name: &str) -> Option<&StageState> {
+        self.stages.iter().find(|(s, _)| s.name() == name).map(|(_, st)| st)
+    }
+
+    /// The planned states of `names` (upstream of a stage), each with its name; an error names
+    /// a stage that is not planned before it (a graph-order fault).
+    pub fn of<'a>(&'a self, names: &[&'a str]) -> anyhow::Result<Vec<(&'a str, &'a StageState)>> {
+        names.iter().map(|n| self.get(n).map(|s| (*n, s)).ok_or_else(|| anyhow::anyhow!("stage `{n}` is not planned before the stages that read it"))).collect()
+    }
+}
+
+/// Plan every stage of `study` over `records`, in graph order, without computing anything.
+pub fn plan_graph(study: &Study, records: &RecordsPlan) -> anyhow::Result<Planned> {
+    let ctx = PlanContext { study, records };
+    let mut planned = Planned::default();
+    for stage in GRAPH.iter().copied().filter(|s| s.in_study(study)) {
+        let state = stage.plan(&ctx, &planned)?;
+        planned.stages.push((stage, state));
+    }
+    Ok(planned)
 }
 
 /// Plan an aggregate stage (no per-record units) that reads the tables of `upstream` stages.
@@ -310,5 +307,6 @@ pub fn plan_aggregate(name: &str, version: u32, params: serde_json::Value, upstr
         upstream: upstream.iter().map(|(n, s)| ((*n).to_owned(), s.key.clone())).collect(),
         units: BTreeMap::new(),
         outputs: BTreeMap::new(),
+        seconds: None,
     }
 }

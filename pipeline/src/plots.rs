@@ -43,7 +43,7 @@ pub fn write_plots(study: &Study, out: &Path, runs: &[Run]) -> anyhow::Result<us
     let dir = out.join("plots");
     std::fs::create_dir_all(&dir)?;
     let mut written = 0;
-    let capacity = crate::run::capacities_by_edp(&study.structures, &study.walls);
+    let capacity = crate::stages::hazard_stage::capacities_by_edp(&study.structures, &study.walls);
 
     // cloud plots, one per structure × EDP × IM
     let dm = crate::frames::read(out, "demand_models")?;

@@ -70,6 +70,24 @@ pub struct StageProgress {
     last_line: Mutex<Option<Instant>>,
 }
 
+/// A duration for people: `0.42 s`, `12.3 s`, `2 min 05 s`, `1 h 02 min`.
+pub fn duration_text(seconds: f64) -> String {
+    if !seconds.is_finite() || seconds < 0.0 {
+        return "unknown".to_owned();
+    }
+    if seconds < 10.0 {
+        return format!("{seconds:.2} s");
+    }
+    if seconds < 60.0 {
+        return format!("{seconds:.1} s");
+    }
+    let whole = seconds.round() as u64;
+    if whole < 3600 {
+        return format!("{} min {:02} s", whole / 60, whole % 60);
+    }
+    format!("{} h {:02} min", whole / 3600, (whole % 3600) / 60)
+}
+
 /// `37/128 units (29 %), 1.90 units/s, ETA 48 s` after `elapsed`.
 pub fn line_text(done: u64, len: u64, elapsed: Duration) -> String {
     let secs = elapsed.as_secs_f64();
@@ -113,6 +131,16 @@ mod tests {
     use super::*;
 
     // rate = done / elapsed; ETA = remaining / rate (closed forms).
+    #[test]
+    fn duration_text_units() {
+        // hand-computed: 125 s = 2 min 5 s; 3720 s = 1 h 2 min
+        assert_eq!(duration_text(0.4167), "0.42 s");
+        assert_eq!(duration_text(12.34), "12.3 s");
+        assert_eq!(duration_text(125.0), "2 min 05 s");
+        assert_eq!(duration_text(3720.0), "1 h 02 min");
+        assert_eq!(duration_text(f64::NAN), "unknown");
+    }
+
     #[test]
     fn line_rate_and_eta() {
         assert_eq!(line_text(37, 128, Duration::from_secs(20)), "37/128 units (29 %), 1.85 units/s, ETA 49 s");

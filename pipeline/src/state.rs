@@ -30,6 +30,10 @@ pub struct StageState {
     pub units: BTreeMap<String, String>,
     /// Output files (name in the output directory → state).
     pub outputs: BTreeMap<String, OutputState>,
+    /// Seconds the stage took when it last wrote its tables (computing or reading its units,
+    /// fitting, writing); not part of the key.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seconds: Option<f64>,
 }
 
 /// The run state of an output directory.

@@ -59,7 +59,7 @@ struct StudyFile {
     hazard: Option<HazardEntry>,
     wall_profiles: Option<crate::stages::wall_profiles_stage::WallProfilesEntry>,
     #[serde(default)]
-    flexible_sweeps: Vec<crate::stages::flexible_sweep_stage::FlexibleSweepEntry>,
+    flexible_sweeps: Vec<crate::stages::flexible_sweeps_stage::FlexibleSweepEntry>,
     summary: Option<SummaryEntry>,
     #[serde(default)]
     thesis: Vec<ThesisValue>,
@@ -352,7 +352,7 @@ pub struct Study {
     /// The Ch. 7 profile study (`[wall_profiles]`: 7 spectrum-compatible records per wall), if any.
     pub wall_profiles: Option<crate::stages::wall_profiles_stage::WallProfiles>,
     /// Flexible-oscillator sweeps (`[[flexible_sweeps]]`, thesis study 4, Ch. 5 §5.5).
-    pub flexible_sweeps: Vec<crate::stages::flexible_sweep_stage::FlexibleSweep>,
+    pub flexible_sweeps: Vec<crate::stages::flexible_sweeps_stage::FlexibleSweep>,
     /// Fragility medians of an earlier run (`[summary] previous`), printed beside this run's.
     pub previous_medians: Option<crate::summary::PreviousMedians>,
     /// Published values to compare with in `summary.md`.
@@ -593,7 +593,7 @@ impl Study {
         let mut flexible_sweeps = Vec::new();
         for (i, entry) in file.flexible_sweeps.iter().enumerate() {
             let key = format!("flexible_sweeps[{i}]");
-            if !valid_name(entry.name()) || flexible_sweeps.iter().any(|s: &crate::stages::flexible_sweep_stage::FlexibleSweep| s.name == entry.name()) {
+            if !valid_name(entry.name()) || flexible_sweeps.iter().any(|s: &crate::stages::flexible_sweeps_stage::FlexibleSweep| s.name == entry.name()) {
                 return Err(invalid(&key, format!("name `{}` must be unique and use a-z, 0-9, _", entry.name())));
             }
             flexible_sweeps.push(entry.resolve(&key).map_err(|(k, m)| invalid(&k, m))?);

@@ -124,7 +124,7 @@ pub fn write_summary(study: &Study, out: &Path) -> anyhow::Result<()> {
     if let Some(previous) = &study.previous_medians {
         previous.section(&t, &mut md)?;
     }
-    crate::stages::flexible_sweep_stage::summary_section(&study.flexible_sweeps, out, &mut md)?;
+    crate::stages::flexible_sweeps_stage::summary_section(&study.flexible_sweeps, out, &mut md)?;
     let path = out.join("summary.md");
     if std::fs::read(&path).ok().as_deref() != Some(md.as_bytes()) {
         rockfrag_outputs::write_atomic(&path, md.as_bytes())?;

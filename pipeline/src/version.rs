@@ -9,8 +9,8 @@
 /// the records stage matches against (a records-stage parameter).
 pub fn long_version() -> String {
     let mut text = format!("{}\nstage code versions (inputs of the cache keys):\n", env!("CARGO_PKG_VERSION"));
-    for node in crate::stages::GRAPH {
-        text.push_str(&format!("  {:<16} {}\n", node.name, node.version));
+    for stage in crate::stages::GRAPH {
+        text.push_str(&format!("  {:<16} {}\n", stage.name(), stage.version()));
     }
     text.push_str(&format!("pulse-like catalogue sha256: {}", crate::plan::catalogue_sha256()));
     text

@@ -74,9 +74,20 @@ pub fn published(dir: &Path) -> Vec<(String, Vec<u8>)> {
         .filter_map(|e| e.ok())
         .filter(|e| e.path().is_file())
         .map(|e| (e.file_name().to_string_lossy().into_owned(), std::fs::read(e.path()).unwrap()))
+        .map(|(name, bytes)| if name == "manifest.json" { (name, without_timings(&bytes)) } else { (name, bytes) })
         .collect();
     files.sort();
     files
+}
+
+/// A manifest without its stage timings (`stages[].seconds`, the one field that differs between
+/// two runs of the same study), re-serialised.
+pub fn without_timings(manifest: &[u8]) -> Vec<u8> {
+    let mut m: serde_json::Value = serde_json::from_slice(manifest).expect("manifest.json parses");
+    for stage in m["stages"].as_array_mut().expect("manifest.json has stages") {
+        stage.as_object_mut().expect("a stage entry is an object").remove("seconds");
+    }
+    serde_json::to_vec_pretty(&m).unwrap()
 }
 
 /// A study TOML over `records` (absolute path) with the given extra TOML.

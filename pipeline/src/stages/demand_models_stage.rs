@@ -6,7 +6,12 @@
 //! p·PGV/(g·tanα), t_uni, PGV, PGA; walls and flexible oscillators — θmax and R·θ̈max (g) on t_uni,
 //! PGV, PGA. Overturned and non-completed runs are excluded and counted; runs without uplift
 //! (EDP = 0) are excluded as non-positive. A fit that cannot be made is a row with its reason.
-use crate::study::G;
+use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::ExecutionCounts;
+use crate::plan::{plan_aggregate, Planned};
+use crate::state::StageState;
+use crate::study::{Study, G};
+use rockfrag_outputs::Table;
 use rockfrag_cloud::{fit_power_law, CloudPoint, ExclusionReason};
 use rockfrag_outputs::tables::demand_models::DemandModelRow;
 use std::collections::{BTreeMap, HashMap};
@@ -17,6 +22,47 @@ pub const NAME: &str = "demand_models";
 /// Code version.
 /// (3: `edp_unit`, `a_unit`, `im_name`.)
 pub const VERSION: u32 = 3;
+
+/// The `demand_models` stage (an aggregate): every run joined with its IMs, fitted per
+/// structure × configuration × EDP × IM; one table (`demand_models`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct DemandModelsStage;
+
+/// The stages whose tables the statistics stages read (the runs and their IMs).
+pub const RUN_TABLES: &[&str] = &[
+    <super::StructureRuns as super::PerRecordUnits>::NAME,
+    <super::WallRuns as super::PerRecordUnits>::NAME,
+    <super::ImsUnits as super::PerRecordUnits>::NAME,
+];
+
+impl Stage for DemandModelsStage {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+    fn version(&self) -> u32 {
+        VERSION
+    }
+    fn depends_on(&self) -> &'static [&'static str] {
+        RUN_TABLES
+    }
+    fn outputs(&self) -> &'static [&'static str] {
+        &["demand_models.parquet"]
+    }
+    fn wave(&self) -> Wave {
+        Wave::Merge
+    }
+    fn in_study(&self, study: &Study) -> bool {
+        super::has_structures(study)
+    }
+    fn plan(&self, _ctx: &PlanContext<'_>, upstream: &Planned) -> anyhow::Result<StageState> {
+        Ok(plan_aggregate(NAME, VERSION, serde_json::json!({}), &upstream.of(RUN_TABLES)?))
+    }
+    fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<Table>> {
+        let rows = demand_models(ctx.runs()?);
+        counts.computed = rows.len();
+        Ok(vec![rockfrag_outputs::tables::demand_models::demand_models_table(&rows)])
+    }
+}
 
 /// One analytical run with its IMs, as the statistics stages see it.
 #[derive(Debug, Clone)]

@@ -17,7 +17,12 @@
 //! * **Modelling uncertainty**: each row reports β_total = √(β_RR² + β_U²) with the limit
 //!   state's `beta_modelling`, and the median rotated about `rotation_percentile` (Porter 2017).
 //! * **Vulnerability** (`[[vulnerability]]`): E[loss ratio | IM] from sequential damage states.
-use super::demand_models_stage::{edp_unit, groups, ims_of, Run};
+use super::demand_models_stage::{edp_unit, groups, ims_of, Run, RUN_TABLES};
+use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::ExecutionCounts;
+use crate::plan::{plan_aggregate, Planned};
+use crate::state::StageState;
+use rockfrag_outputs::Table;
 use super::fragility_methods::{self, MethodOutputs};
 use super::rerun_subject::{RecordRunner, Subject};
 use super::LimitState;
@@ -49,6 +54,80 @@ pub const OUTPUTS: &[&str] = &[
     "fragility_comparison.parquet",
     "vulnerability.parquet",
 ];
+
+/// The `fragilities` stage (an aggregate whose rerun traces are the units of wave 1 of a sharded
+/// run): overturning MLE, cloud and cloud-to-IDA with cached reruns, the methods of
+/// `[fragility_methods]`, the demands at the stripes, the comparison and the vulnerability
+/// functions; the tables of [`OUTPUTS`].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct FragilitiesStage;
+
+/// Parameters of the fragilities stage: every limit state, the cloud-to-IDA, MLE, methods and
+/// vulnerability settings, and the hazard's return periods (the levels of `stripe_demands`).
+pub fn params(study: &Study) -> serde_json::Value {
+    let mut limit_states: std::collections::BTreeMap<String, serde_json::Value> =
+        study.structures.iter().map(|s| (s.name.clone(), serde_json::to_value(&s.limit_states).unwrap_or_default())).collect();
+    for w in &study.walls {
+        limit_states.insert(w.name.clone(), serde_json::to_value(&w.limit_states).unwrap_or_default());
+    }
+    serde_json::json!({
+        "limit_states": limit_states,
+        "cloud_to_ida": serde_json::to_value(&study.cloud_to_ida).unwrap_or_default(),
+        "mle": serde_json::to_value(MleSettings::default()).unwrap_or_default(),
+        "fragility_methods": serde_json::to_value(&study.fragility_methods).unwrap_or_default(),
+        "vulnerability": serde_json::to_value(&study.vulnerability).unwrap_or_default(),
+        // the return-period levels of `stripe_demands`
+        "hazard": serde_json::to_value(&study.hazard).unwrap_or_default(),
+    })
+}
+
+impl Stage for FragilitiesStage {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+    fn version(&self) -> u32 {
+        VERSION
+    }
+    fn depends_on(&self) -> &'static [&'static str] {
+        RUN_TABLES
+    }
+    fn outputs(&self) -> &'static [&'static str] {
+        OUTPUTS
+    }
+    fn wave(&self) -> Wave {
+        Wave::Reruns
+    }
+    fn in_study(&self, study: &Study) -> bool {
+        super::has_structures(study)
+    }
+    fn plan(&self, ctx: &PlanContext<'_>, upstream: &Planned) -> anyhow::Result<StageState> {
+        Ok(plan_aggregate(NAME, VERSION, params(ctx.study), &upstream.of(RUN_TABLES)?))
+    }
+    fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<Table>> {
+        use rockfrag_outputs::tables as t;
+        let runs = ctx.runs()?;
+        let mut rows = overturning(runs);
+        let out = limit_states(ctx.study, runs, ctx.records, ctx.inputs, ctx.cache, ctx.progress)?;
+        rows.extend(out.tables.fragilities);
+        let stripe_demands = super::stripe_demands::stripe_demands(ctx.study, runs, ctx.records, ctx.inputs, ctx.cache)?;
+        counts.computed = out.tables.points.len();
+        Ok(vec![
+            t::fragilities::fragilities_table(&rows),
+            t::ida_points::ida_points_table(&out.tables.points),
+            t::ida_capacities::ida_capacities_table(&out.tables.capacities),
+            t::msa_stripes::msa_stripes_table(&out.tables.stripes),
+            t::stripe_demands::stripe_demands_table(&stripe_demands),
+            t::fragility_comparison::fragility_comparison_table(&out.comparison),
+            t::vulnerability::vulnerability_table(&out.vulnerability),
+        ])
+    }
+    /// A shard of wave 1 traces its share of the records (cloud-to-IDA, MSA, IDA reruns) into
+    /// the cache; the fits are the merge's.
+    fn shard_units(&self, ctx: &StageContext<'_>) -> anyhow::Result<bool> {
+        limit_states(ctx.study, ctx.runs()?, ctx.records, ctx.inputs, ctx.cache, ctx.progress)?;
+        Ok(true)
+    }
+}
 
 /// Everything the stage computes: the per-task tables, concatenated in task order, and the
 /// two tables drawn from all of them.

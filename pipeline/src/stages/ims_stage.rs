@@ -1,18 +1,69 @@
 //! The `ims` stage: scalar intensity measures of each acceleration record.
-use super::PerRecordStage;
-use crate::study::{ImsParameters, G};
+use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::{execute_parts, ExecutionCounts, PerRecordUnits};
+use crate::plan::{plan_per_record, Planned};
+use crate::state::StageState;
+use crate::study::{ImsParameters, Study, G};
 use anyhow::Context;
+use rockfrag_outputs::tables::intensity_measures::{intensity_measures_table, ImRow, PeriodColumn, ThresholdColumn};
+use rockfrag_outputs::Table;
 use rockfrag_ims::{GroundMotion, ImSettings, SpectrumSettings};
 pub use rockfrag_outputs::tables::intensity_measures::ImValues;
 
-/// The ims stage with its parameters.
+/// The `ims` stage: one unit per selected record ([`ImsUnits`]), one table
+/// (`intensity_measures`, with a t_uni column per `[[ims.t_uni]]` threshold and an Sa column per
+/// `[[ims.sa]]` period).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct ImsStage;
+
+impl ImsStage {
+    fn units(study: &Study) -> ImsUnits {
+        ImsUnits { params: study.ims.clone() }
+    }
+}
+
+impl Stage for ImsStage {
+    fn name(&self) -> &'static str {
+        ImsUnits::NAME
+    }
+    fn version(&self) -> u32 {
+        ImsUnits::VERSION
+    }
+    fn depends_on(&self) -> &'static [&'static str] {
+        &[super::RecordsStage::NAME]
+    }
+    fn outputs(&self) -> &'static [&'static str] {
+        &["intensity_measures.parquet"]
+    }
+    fn wave(&self) -> Wave {
+        Wave::PerRecord
+    }
+    fn in_study(&self, _study: &Study) -> bool {
+        true
+    }
+    fn plan(&self, ctx: &PlanContext<'_>, _upstream: &Planned) -> anyhow::Result<StageState> {
+        Ok(plan_per_record(&Self::units(ctx.study), ctx.records).1)
+    }
+    fn units_known_before_running(&self) -> bool {
+        true
+    }
+    fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<Table>> {
+        let mut rows = Vec::new();
+        execute_parts(&[(Self::units(ctx.study), ctx.records.clone())], ctx, counts, |s, values| rows.push(ImRow { record_id: s.record_id.clone(), values }))?;
+        let thresholds: Vec<ThresholdColumn> = ctx.study.ims.t_uni.iter().map(|t| ThresholdColumn { name: t.name.clone(), threshold_g: t.threshold_g }).collect();
+        let periods: Vec<PeriodColumn> = ctx.study.ims.sa.iter().map(|s| PeriodColumn { name: s.name.clone(), period_s: s.period_s, damping: s.damping }).collect();
+        Ok(vec![intensity_measures_table(&rows, &thresholds, &periods)])
+    }
+}
+
+/// The units of the ims stage: its parameters.
 #[derive(Debug, Clone)]
-pub struct ImsStage {
+pub struct ImsUnits {
     /// Parameters.
     pub params: ImsParameters,
 }
 
-impl PerRecordStage for ImsStage {
+impl PerRecordUnits for ImsUnits {
     const NAME: &'static str = "ims";
     const VERSION: u32 = 1;
     type Output = ImValues;

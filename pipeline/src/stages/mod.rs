@@ -28,109 +28,69 @@
 //! recomputes only that record, and changing a stage's parameters recomputes only that stage
 //! and what depends on it.
 pub mod demand_models_stage;
+pub mod flexible_sweeps_stage;
 pub mod fragilities_stage;
 pub mod fragility_methods;
-mod rerun_subject;
+pub mod hazard_stage;
 mod ims_stage;
-mod records_stage;
+pub mod records_stage;
+mod rerun_subject;
 mod responses_stage;
 mod spectra_stage;
+pub mod stage;
 pub mod stripe_demands;
-pub mod flexible_sweep_stage;
 pub mod wall_profiles_stage;
 pub mod wall_responses_stage;
 
-pub use ims_stage::ImsStage;
+pub use demand_models_stage::DemandModelsStage;
+pub use flexible_sweeps_stage::FlexibleSweepsStage;
+pub use fragilities_stage::FragilitiesStage;
+pub use hazard_stage::HazardStage;
+pub use ims_stage::{ImsStage, ImsUnits};
 pub use records_stage::{quantity_name, RecordSummary, RecordsStage};
-pub use responses_stage::{run_one, solver_settings, status_name, Configuration, LimitState, ResponsesStage, Structure};
-pub use spectra_stage::SpectraStage;
-pub use wall_responses_stage::WallResponsesStage;
+pub use responses_stage::{run_one, solver_settings, status_name, Configuration, LimitState, ResponsesStage, Structure, StructureRuns};
+pub use spectra_stage::{SpectraStage, SpectraUnits};
+pub use stage::{PlanContext, Stage, StageContext, Wave};
+pub use wall_profiles_stage::WallProfilesStage;
+pub use wall_responses_stage::{WallResponsesStage, WallRuns};
 
 use crate::cache::Cache;
 use crate::hash::stage_key;
+use crate::inputs::InputFile;
+use crate::plan::{RecordsPlan, SelectedRecord};
 use crate::progress::Progress;
 use rayon::prelude::*;
 use serde::{de::DeserializeOwned, Serialize};
 
-/// A node of the stage graph.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct StageNode {
-    /// Stage name (also its cache folder).
-    pub name: &'static str,
-    /// Code version.
-    pub version: u32,
-    /// Stages it reads.
-    pub depends_on: &'static [&'static str],
-    /// Tables it writes.
-    pub outputs: &'static [&'static str],
-}
-
-/// The stage graph in execution (topological) order.
-pub const GRAPH: &[StageNode] = &[
-    StageNode {
-        name: RecordsStage::NAME,
-        version: RecordsStage::VERSION,
-        depends_on: &[],
-        outputs: &["records.parquet", "rejected_records.parquet", "missing_records.parquet"],
-    },
-    StageNode {
-        name: ImsStage::NAME,
-        version: ImsStage::VERSION,
-        depends_on: &[RecordsStage::NAME],
-        outputs: &["intensity_measures.parquet"],
-    },
-    StageNode {
-        name: SpectraStage::NAME,
-        version: SpectraStage::VERSION,
-        depends_on: &[RecordsStage::NAME],
-        outputs: &["spectra.parquet"],
-    },
-    StageNode {
-        name: ResponsesStage::NAME,
-        version: ResponsesStage::VERSION,
-        depends_on: &[RecordsStage::NAME],
-        outputs: &["responses.parquet"],
-    },
-    StageNode {
-        name: WallResponsesStage::NAME,
-        version: WallResponsesStage::VERSION,
-        depends_on: &[RecordsStage::NAME],
-        outputs: &["wall_responses.parquet", "wall_storey_peaks.parquet"],
-    },
-    StageNode {
-        name: flexible_sweep_stage::NAME,
-        version: flexible_sweep_stage::VERSION,
-        depends_on: &[RecordsStage::NAME],
-        outputs: &[flexible_sweep_stage::OUTPUT],
-    },
-    StageNode {
-        name: wall_profiles_stage::NAME,
-        version: wall_profiles_stage::VERSION,
-        depends_on: &[RecordsStage::NAME],
-        outputs: wall_profiles_stage::OUTPUTS,
-    },
-    StageNode {
-        name: demand_models_stage::NAME,
-        version: demand_models_stage::VERSION,
-        depends_on: &[ResponsesStage::NAME, WallResponsesStage::NAME, ImsStage::NAME],
-        outputs: &["demand_models.parquet"],
-    },
-    StageNode {
-        name: fragilities_stage::NAME,
-        version: fragilities_stage::VERSION,
-        depends_on: &[ResponsesStage::NAME, WallResponsesStage::NAME, ImsStage::NAME],
-        outputs: fragilities_stage::OUTPUTS,
-    },
-    StageNode {
-        name: crate::run::HAZARD_STAGE,
-        version: crate::run::HAZARD_VERSION,
-        depends_on: &[fragilities_stage::NAME, demand_models_stage::NAME],
-        outputs: &["hazard_results.parquet", "demand_hazard.parquet", "annual_losses.parquet"],
-    },
+/// The stage graph in execution (topological) order: every stage a study can have.
+pub const GRAPH: &[&dyn Stage] = &[
+    &RecordsStage,
+    &ImsStage,
+    &SpectraStage,
+    &ResponsesStage,
+    &WallResponsesStage,
+    &FlexibleSweepsStage,
+    &WallProfilesStage,
+    &DemandModelsStage,
+    &FragilitiesStage,
+    &HazardStage,
 ];
 
-/// A stage whose work is one independent computation per record.
-pub trait PerRecordStage: Sync {
+/// Whether the study has analytical structures or fibre walls, hence the response and
+/// statistics stages.
+pub fn has_structures(study: &crate::study::Study) -> bool {
+    !study.structures.is_empty() || !study.walls.is_empty()
+}
+
+/// The graph's stage called `name`.
+pub fn stage_named(name: &str) -> Option<&'static dyn Stage> {
+    GRAPH.iter().copied().find(|s| s.name() == name)
+}
+
+/// The units of a per-record stage: one independent computation per record, cached under its
+/// unit key (the types implementing it are the units of one structure, wall or sweep, or of
+/// the IMs or spectra).
+pub trait PerRecordUnits: Sync {
     /// Stage name.
     const NAME: &'static str;
     /// Code version.
@@ -144,7 +104,7 @@ pub trait PerRecordStage: Sync {
 }
 
 /// Unit key of a per-record stage for a record whose upstream unit key is `upstream`.
-pub fn unit_key<S: PerRecordStage>(stage: &S, upstream: &str) -> String {
+pub fn unit_key<S: PerRecordUnits>(stage: &S, upstream: &str) -> String {
     stage_key(S::NAME, S::VERSION, &stage.params(), &[upstream])
 }
 
@@ -170,7 +130,7 @@ pub struct ExecutionCounts {
 /// Run a per-record stage over `units` in parallel, cache-first. Results keep `units` order, so
 /// the output never depends on the thread count. Each computed unit is cached as soon as it is
 /// done, so work finished before an interruption is kept.
-pub fn execute<S: PerRecordStage>(
+pub fn execute<S: PerRecordUnits>(
     stage: &S,
     units: &[Unit<'_>],
     cache: &Cache,
@@ -226,4 +186,36 @@ pub fn execute<S: PerRecordStage>(
         return Err(crate::shard::LeftToOtherShards { stage: S::NAME.to_owned(), units: left }.into());
     }
     Ok((out, counts))
+}
+
+/// The units of a per-record stage over `records`: the selected records, in record-id order.
+pub fn units_of<'a>(records: &'a RecordsPlan, inputs: &'a [InputFile]) -> Vec<Unit<'a>> {
+    records
+        .selected
+        .iter()
+        .map(|s| Unit { record_id: &s.record_id, upstream_key: &s.unit_key, input: &inputs[s.input] })
+        .collect()
+}
+
+/// Execute the units of several parts of one stage (one structure, wall or sweep each, over its
+/// own records), in part order, handing every record's output to `each`; counts add up. In a
+/// shard every part is gone through even when another shard owns some units of an earlier one,
+/// and the stage is then [`crate::shard::LeftToOtherShards`].
+pub fn execute_parts<S: PerRecordUnits>(
+    parts: &[(S, RecordsPlan)],
+    ctx: &StageContext<'_>,
+    counts: &mut ExecutionCounts,
+    mut each: impl FnMut(&SelectedRecord, S::Output),
+) -> anyhow::Result<()> {
+    let mut tally = crate::shard::LeftTally::default();
+    for (stage, records) in parts {
+        let units = units_of(records, ctx.inputs);
+        let Some((values, c)) = tally.take(execute(stage, &units, ctx.cache, ctx.progress))? else { continue };
+        counts.cached += c.cached;
+        counts.computed += c.computed;
+        for (s, (_, value)) in records.selected.iter().zip(values) {
+            each(s, value);
+        }
+    }
+    tally.finish()
 }

@@ -5,7 +5,7 @@
 //! same record at the same scale is computed once whichever method asks for it.
 use super::demand_models_stage::Run;
 use super::wall_responses_stage::run_wall;
-use super::{run_one, solver_settings, LimitState, PerRecordStage, ResponsesStage, Structure, WallResponsesStage};
+use super::{run_one, solver_settings, LimitState, PerRecordUnits, StructureRuns, Structure, WallRuns};
 use crate::cache::Cache;
 use crate::hash::stage_key;
 use crate::inputs::InputFile;
@@ -71,13 +71,13 @@ fn wall_edp(r: &WallResponseRow, edp: &str) -> f64 {
 impl<'a> Subject<'a> {
     /// The subject of an analytical structure.
     pub(crate) fn analytical(structure: &'a Structure) -> anyhow::Result<Self> {
-        let params = ResponsesStage { structure: structure.clone() }.params();
+        let params = StructureRuns { structure: structure.clone() }.params();
         Ok(Subject::Analytical { structure, settings: solver_settings(structure)?, params })
     }
 
     /// The subject of a wall.
     pub(crate) fn wall(wall: &'a WallStructure) -> Self {
-        Subject::Wall { wall, params: WallResponsesStage::new(wall.clone()).params() }
+        Subject::Wall { wall, params: WallRuns::new(wall.clone()).params() }
     }
 
     /// Structure name.
@@ -179,7 +179,7 @@ impl RecordRunner<'_> {
         match (self.subject, self.built) {
             (Subject::Analytical { structure, settings, params }, Built::Analytical(model)) => {
                 let c = &structure.configurations[self.index];
-                let key = stage_key("reruns", ResponsesStage::VERSION, &serde_json::json!({ "structure": params, "configuration": c }), &[&sel.unit_key, &scale_key]);
+                let key = stage_key("reruns", StructureRuns::VERSION, &serde_json::json!({ "structure": params, "configuration": c }), &[&sel.unit_key, &scale_key]);
                 if !owned("reruns", &key) {
                     return Ok(Rerun::LeftToOtherShard);
                 }
@@ -193,7 +193,7 @@ impl RecordRunner<'_> {
             }
             (Subject::Wall { wall, params }, Built::Wall(model)) => {
                 let c = &wall.configurations[self.index];
-                let key = stage_key("wall_reruns", WallResponsesStage::VERSION, &serde_json::json!({ "wall": params, "configuration": c }), &[&sel.unit_key, &scale_key]);
+                let key = stage_key("wall_reruns", WallRuns::VERSION, &serde_json::json!({ "wall": params, "configuration": c }), &[&sel.unit_key, &scale_key]);
                 if !owned("wall_reruns", &key) {
                     return Ok(Rerun::LeftToOtherShard);
                 }

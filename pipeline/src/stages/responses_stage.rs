@@ -1,10 +1,17 @@
 //! The `responses` stage: every analytical structure × configuration × scale factor under each
 //! selected record component (thesis Ch. 3–4 cloud analyses).
 //!
-//! One stage instance per structure, so editing one structure reruns only its runs; the unit
-//! key covers the structure, its configurations, scale factors and solver settings, chained on
-//! the record's bytes. A run that does not converge is a row with its status, never an error.
-use super::PerRecordStage;
+//! One set of units per structure ([`StructureRuns`]), so editing one structure reruns only its
+//! runs; the unit key covers the structure, its configurations, scale factors and solver
+//! settings, chained on the record's bytes. A run that does not converge is a row with its
+//! status, never an error.
+use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::{execute_parts, ExecutionCounts, PerRecordUnits};
+use crate::plan::{plan_structures, Planned};
+use crate::state::StageState;
+use crate::study::Study;
+use rockfrag_outputs::tables::responses::responses_table;
+use rockfrag_outputs::Table;
 use crate::structures::ModelSpec;
 use rockfrag_outputs::tables::responses::ResponseRow;
 use rockfrag_rocking::{simulate, InitialState, Model, SampledMotion, SolveStatus, SolverSettings};
@@ -146,9 +153,59 @@ impl Structure {
     }
 }
 
-/// The responses stage for one structure.
+/// The `responses` stage: the units of every analytical structure ([`StructureRuns`]) over the
+/// selected records, one table (`responses`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct ResponsesStage;
+
+impl ResponsesStage {
+    fn parts(ctx_study: &Study, records: &crate::plan::RecordsPlan) -> Vec<(StructureRuns, crate::plan::RecordsPlan)> {
+        ctx_study.structures.iter().map(|s| (StructureRuns { structure: s.clone() }, records.clone())).collect()
+    }
+}
+
+impl Stage for ResponsesStage {
+    fn name(&self) -> &'static str {
+        StructureRuns::NAME
+    }
+    fn version(&self) -> u32 {
+        StructureRuns::VERSION
+    }
+    fn depends_on(&self) -> &'static [&'static str] {
+        &[super::RecordsStage::NAME]
+    }
+    fn outputs(&self) -> &'static [&'static str] {
+        &["responses.parquet"]
+    }
+    fn wave(&self) -> Wave {
+        Wave::PerRecord
+    }
+    fn in_study(&self, study: &Study) -> bool {
+        super::has_structures(study)
+    }
+    fn plan(&self, ctx: &PlanContext<'_>, _upstream: &Planned) -> anyhow::Result<StageState> {
+        let parts = Self::parts(ctx.study, ctx.records);
+        let named: Vec<(&str, &StructureRuns, &crate::plan::RecordsPlan)> = parts.iter().map(|(s, r)| (s.structure.name.as_str(), s, r)).collect();
+        Ok(plan_structures(&named, ctx.records))
+    }
+    fn units_known_before_running(&self) -> bool {
+        true
+    }
+    fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<Table>> {
+        let mut rows: Vec<ResponseRow> = Vec::new();
+        execute_parts(&Self::parts(ctx.study, ctx.records), ctx, counts, |s, runs| {
+            rows.extend(runs.into_iter().map(|mut r| {
+                r.record_id = s.record_id.clone();
+                r
+            }))
+        })?;
+        Ok(vec![responses_table(&rows)])
+    }
+}
+
+/// The units of the responses stage for one structure.
 #[derive(Debug, Clone)]
-pub struct ResponsesStage {
+pub struct StructureRuns {
     /// The structure.
     pub structure: Structure,
 }
@@ -223,7 +280,7 @@ pub(crate) fn t_uni(record: &rockfrag_records::Record, scale: f64, threshold: f6
     Ok(rockfrag_ims::uniform_duration(&motion, threshold / scale)?)
 }
 
-impl PerRecordStage for ResponsesStage {
+impl PerRecordUnits for StructureRuns {
     const NAME: &'static str = "responses";
     // 3: simultaneous events all applied (a clutch switch coinciding with another event was
     // lost); blocks default to r_σ (eq 3.29) at every impact, clutched or not.

@@ -1,6 +1,11 @@
 //! The `spectra` stage: elastic response spectra of each acceleration record.
-use super::PerRecordStage;
-use crate::study::{SpectraParameters, G};
+use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::{execute_parts, ExecutionCounts, PerRecordUnits};
+use crate::plan::{plan_per_record, Planned};
+use crate::state::StageState;
+use crate::study::{SpectraParameters, Study, G};
+use rockfrag_outputs::tables::spectra::{spectra_table, SpectrumRow};
+use rockfrag_outputs::Table;
 use anyhow::Context;
 use rockfrag_ims::{GroundMotion, SpectrumSettings};
 use serde::{Deserialize, Serialize};
@@ -20,14 +25,68 @@ pub struct SpectrumValues {
     pub psv_m_s: Vec<f64>,
 }
 
-/// The spectra stage with its parameters.
+/// The `spectra` stage: one unit per selected record ([`SpectraUnits`]), one table (`spectra`,
+/// a row per record × damping × period).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SpectraStage;
+
+impl SpectraStage {
+    fn units(study: &Study) -> SpectraUnits {
+        SpectraUnits { params: study.spectra.clone() }
+    }
+}
+
+impl Stage for SpectraStage {
+    fn name(&self) -> &'static str {
+        SpectraUnits::NAME
+    }
+    fn version(&self) -> u32 {
+        SpectraUnits::VERSION
+    }
+    fn depends_on(&self) -> &'static [&'static str] {
+        &[super::RecordsStage::NAME]
+    }
+    fn outputs(&self) -> &'static [&'static str] {
+        &["spectra.parquet"]
+    }
+    fn wave(&self) -> Wave {
+        Wave::PerRecord
+    }
+    fn in_study(&self, _study: &Study) -> bool {
+        true
+    }
+    fn plan(&self, ctx: &PlanContext<'_>, _upstream: &Planned) -> anyhow::Result<StageState> {
+        Ok(plan_per_record(&Self::units(ctx.study), ctx.records).1)
+    }
+    fn units_known_before_running(&self) -> bool {
+        true
+    }
+    fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<Table>> {
+        let mut rows = Vec::new();
+        execute_parts(&[(Self::units(ctx.study), ctx.records.clone())], ctx, counts, |s, v| {
+            for i in 0..v.period_s.len() {
+                rows.push(SpectrumRow {
+                    record_id: s.record_id.clone(),
+                    damping: v.damping[i],
+                    period_s: v.period_s[i],
+                    sa_g: v.sa_g[i],
+                    sd_m: v.sd_m[i],
+                    psv_m_s: v.psv_m_s[i],
+                });
+            }
+        })?;
+        Ok(vec![spectra_table(&rows)])
+    }
+}
+
+/// The units of the spectra stage: its parameters.
 #[derive(Debug, Clone)]
-pub struct SpectraStage {
+pub struct SpectraUnits {
     /// Parameters.
     pub params: SpectraParameters,
 }
 
-impl PerRecordStage for SpectraStage {
+impl PerRecordUnits for SpectraUnits {
     const NAME: &'static str = "spectra";
     const VERSION: u32 = 1;
     type Output = SpectrumValues;

@@ -30,7 +30,10 @@
 //!
 //! The stage key covers the records stage key (every record's bytes and the study's selection),
 //! the selection settings, the buildings and the walls' run parameters.
-use super::{execute, ExecutionCounts, PerRecordStage, RecordsStage, Unit};
+use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::{execute, ExecutionCounts, PerRecordUnits, RecordsStage, Unit};
+use crate::plan::Planned;
+use crate::state::StageState;
 use crate::design::{record_spectrum_m, relative_mse, select_among, selection_periods, RecordSelection, SelectionCandidate, SELECTION_DAMPING};
 use crate::walls::WallStructure;
 use anyhow::Context;
@@ -222,11 +225,11 @@ impl WallProfileRuns {
     }
 }
 
-impl PerRecordStage for WallProfileRuns {
+impl PerRecordUnits for WallProfileRuns {
     const NAME: &'static str = NAME;
     // the fibre runs are those of `wall_responses`: its version (the transient's behaviour) is
     // part of this unit's version, so a change to the wall model refreshes the profiles too
-    const VERSION: u32 = 100 * <super::WallResponsesStage as PerRecordStage>::VERSION + VERSION;
+    const VERSION: u32 = 100 * <super::WallRuns as PerRecordUnits>::VERSION + VERSION;
     type Output = Vec<ProfileRun>;
 
     fn params(&self) -> serde_json::Value {
@@ -250,8 +253,44 @@ fn wall_of<'a>(study: &'a crate::study::Study, name: &str) -> anyhow::Result<&'a
     study.walls.iter().find(|w| w.name == name).with_context(|| format!("[wall_profiles]: no wall `{name}`"))
 }
 
+/// The `wall_profiles` stage (only with `[wall_profiles]`): the record selection of every
+/// profile building and the fibre runs of its wall under them ([`WallProfileRuns`], wave 1 of a
+/// sharded run), three tables ([`OUTPUTS`]).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct WallProfilesStage;
+
+impl Stage for WallProfilesStage {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+    fn version(&self) -> u32 {
+        VERSION
+    }
+    fn depends_on(&self) -> &'static [&'static str] {
+        &[RecordsStage::NAME]
+    }
+    fn outputs(&self) -> &'static [&'static str] {
+        OUTPUTS
+    }
+    fn wave(&self) -> Wave {
+        Wave::Reruns
+    }
+    fn in_study(&self, study: &crate::study::Study) -> bool {
+        study.wall_profiles.is_some()
+    }
+    fn plan(&self, ctx: &PlanContext<'_>, _upstream: &Planned) -> anyhow::Result<StageState> {
+        planned_state(ctx.study, ctx.records)?.context("[wall_profiles] is missing")
+    }
+    fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<rockfrag_outputs::Table>> {
+        let profiles = ctx.study.wall_profiles.as_ref().context("[wall_profiles] is missing")?;
+        let (tables, c) = tables(ctx.study, profiles, ctx.inputs, ctx.records, ctx.cache, ctx.progress)?;
+        *counts = c;
+        Ok(tables)
+    }
+}
+
 /// The stage's expected state (no work done), or `None` without `[wall_profiles]`.
-pub fn plan(study: &crate::study::Study, records: &crate::plan::RecordsPlan) -> anyhow::Result<Option<crate::state::StageState>> {
+fn planned_state(study: &crate::study::Study, records: &crate::plan::RecordsPlan) -> anyhow::Result<Option<crate::state::StageState>> {
     let Some(profiles) = &study.wall_profiles else { return Ok(None) };
     let mut walls = Vec::new();
     for p in &profiles.walls {
@@ -276,7 +315,7 @@ pub fn plan(study: &crate::study::Study, records: &crate::plan::RecordsPlan) -> 
 }
 
 /// The stage's tables (computing or reading cached runs), and the unit counts.
-pub fn tables(
+fn tables(
     study: &crate::study::Study,
     profiles: &WallProfiles,
     inputs: &[crate::inputs::InputFile],

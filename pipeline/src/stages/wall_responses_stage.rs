@@ -7,21 +7,77 @@
 //! archetype (every parameter), configurations, scale factors and solver settings, chained on
 //! the record's bytes. A run that fails to converge is a row with `status = failed` and its step
 //! and reason, never an error.
-use super::PerRecordStage;
+use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::{execute_parts, ExecutionCounts, PerRecordUnits};
+use crate::plan::{limited, plan_structures, Planned, RecordsPlan};
+use crate::state::StageState;
+use crate::study::Study;
 use crate::walls::{WallStructure, WALL_M_RATIO};
-use rockfrag_outputs::tables::wall_responses::WallResponseRow;
+use rockfrag_outputs::tables::wall_responses::{wall_responses_table, wall_storey_peaks_table, WallResponseRow};
+use rockfrag_outputs::Table;
 use rockfrag_outputs::STANDARD_GRAVITY as G;
 
-/// The stage for one wall. Its fibre models (gravity, prestress and eigen analyses of every
+/// The `wall_responses` stage: the units of every fibre wall ([`WallRuns`]) over its records
+/// (the first `max_records` selected, or all), two tables (`wall_responses`,
+/// `wall_storey_peaks`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct WallResponsesStage;
+
+impl WallResponsesStage {
+    fn parts(study: &Study, records: &RecordsPlan) -> Vec<(WallRuns, RecordsPlan)> {
+        study.walls.iter().map(|w| (WallRuns::new(w.clone()), limited(records, w.max_records))).collect()
+    }
+}
+
+impl Stage for WallResponsesStage {
+    fn name(&self) -> &'static str {
+        WallRuns::NAME
+    }
+    fn version(&self) -> u32 {
+        WallRuns::VERSION
+    }
+    fn depends_on(&self) -> &'static [&'static str] {
+        &[super::RecordsStage::NAME]
+    }
+    fn outputs(&self) -> &'static [&'static str] {
+        &["wall_responses.parquet", "wall_storey_peaks.parquet"]
+    }
+    fn wave(&self) -> Wave {
+        Wave::PerRecord
+    }
+    fn in_study(&self, study: &Study) -> bool {
+        super::has_structures(study)
+    }
+    fn plan(&self, ctx: &PlanContext<'_>, _upstream: &Planned) -> anyhow::Result<StageState> {
+        let parts = Self::parts(ctx.study, ctx.records);
+        let named: Vec<(&str, &WallRuns, &RecordsPlan)> = parts.iter().map(|(s, r)| (s.wall.name.as_str(), s, r)).collect();
+        Ok(plan_structures(&named, ctx.records))
+    }
+    fn units_known_before_running(&self) -> bool {
+        true
+    }
+    fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<Table>> {
+        let mut rows: Vec<WallResponseRow> = Vec::new();
+        execute_parts(&Self::parts(ctx.study, ctx.records), ctx, counts, |s, runs| {
+            rows.extend(runs.into_iter().map(|mut r| {
+                r.record_id = s.record_id.clone();
+                r
+            }))
+        })?;
+        Ok(vec![wall_responses_table(&rows), wall_storey_peaks_table(&rows)])
+    }
+}
+
+/// The units of the wall-responses stage for one wall. Its fibre models (gravity, prestress and eigen analyses of every
 /// configuration) are built once, on the first record computed, and shared by all records.
 #[derive(Debug, Clone)]
-pub struct WallResponsesStage {
+pub struct WallRuns {
     /// The wall.
     pub wall: WallStructure,
     models: std::sync::OnceLock<Result<Vec<(String, rockfrag_fibre::FibreWall)>, String>>,
 }
 
-impl WallResponsesStage {
+impl WallRuns {
     /// The stage of `wall`.
     pub fn new(wall: WallStructure) -> Self {
         Self { wall, models: std::sync::OnceLock::new() }
@@ -114,7 +170,7 @@ pub fn models(wall: &WallStructure) -> anyhow::Result<Vec<(String, rockfrag_fibr
         .collect()
 }
 
-impl PerRecordStage for WallResponsesStage {
+impl PerRecordUnits for WallRuns {
     const NAME: &'static str = "wall_responses";
     /// 2: fused clutched inerter re-engages from the terminal's reset state (fuse force 0), floor
     /// accelerations in g of 9.80665 m/s² (the fibre runs changed; also keys `wall_reruns`).

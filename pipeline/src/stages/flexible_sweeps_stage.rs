@@ -24,8 +24,10 @@
 //! reported as a safe θ_max of 9α. The ground acceleration goes from the record's last sample
 //! to 0 linearly over one time step (one sample of 0 appended), not by a jump: with a jump the
 //! clutched oscillator's step size underflowed at the record's end (Lucerne, 5 of 120 runs).
-use super::{Configuration, PerRecordStage};
-use crate::plan::RecordsPlan;
+use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::{Configuration, ExecutionCounts, PerRecordUnits};
+use crate::plan::{Planned, RecordsPlan};
+use crate::state::StageState;
 use crate::structures::ModelSpec;
 use rockfrag_outputs::tables::flexible_responses::FlexibleResponseRow;
 use rockfrag_rocking::{simulate, InitialState, Model, SampledMotion, SolverSettings};
@@ -186,7 +188,7 @@ impl FlexibleSweep {
 
 /// The stage for one sweep.
 #[derive(Debug, Clone)]
-pub struct FlexibleSweepStage {
+pub struct SweepRuns {
     /// The sweep.
     pub sweep: FlexibleSweep,
 }
@@ -238,7 +240,7 @@ pub fn run_one(sweep: &FlexibleSweep, c: &Configuration, ratio: f64, record: &ro
     })
 }
 
-impl PerRecordStage for FlexibleSweepStage {
+impl PerRecordUnits for SweepRuns {
     const NAME: &'static str = NAME;
     const VERSION: u32 = VERSION;
     type Output = Vec<FlexibleResponseRow>;
@@ -404,45 +406,62 @@ pub fn summary_section(sweeps: &[FlexibleSweep], out: &Path, md: &mut String) ->
     Ok(())
 }
 
-/// The stage state of the study's sweeps (one unit per sweep × record component, keyed
-/// `sweep/record_id`), or `None` without `[[flexible_sweeps]]` (shared by `run` and `status`).
-pub fn plan(study: &crate::study::Study, records: &RecordsPlan) -> Option<crate::state::StageState> {
-    if study.flexible_sweeps.is_empty() {
-        return None;
+/// The `flexible_sweeps` stage: one unit per sweep × record component ([`SweepRuns`], keyed
+/// `sweep/record_id`), one table (`flexible_responses`) and its plots; only with
+/// `[[flexible_sweeps]]`.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct FlexibleSweepsStage;
+
+impl FlexibleSweepsStage {
+    fn parts(study: &crate::study::Study, records: &RecordsPlan) -> Vec<(SweepRuns, RecordsPlan)> {
+        study.flexible_sweeps.iter().map(|s| (SweepRuns { sweep: s.clone() }, s.records(records))).collect()
     }
-    let stages: Vec<(FlexibleSweepStage, RecordsPlan)> =
-        study.flexible_sweeps.iter().map(|s| (FlexibleSweepStage { sweep: s.clone() }, s.records(records))).collect();
-    let parts: Vec<(&str, &FlexibleSweepStage, &RecordsPlan)> = stages.iter().map(|(s, r)| (s.sweep.name.as_str(), s, r)).collect();
-    Some(crate::plan::plan_structures(&parts, records))
 }
 
-/// The stage's table (cached units read, the others computed in parallel), and the unit counts.
-pub fn tables(
-    study: &crate::study::Study,
-    inputs: &[crate::inputs::InputFile],
-    records: &RecordsPlan,
-    cache: &crate::cache::Cache,
-    progress: &crate::progress::Progress,
-) -> anyhow::Result<(Vec<rockfrag_outputs::Table>, super::ExecutionCounts)> {
-    let mut counts = super::ExecutionCounts::default();
-    let mut rows = Vec::new();
-    let mut tally = crate::shard::LeftTally::default();
-    for sweep in &study.flexible_sweeps {
-        let stage = FlexibleSweepStage { sweep: sweep.clone() };
-        let subset = sweep.records(records);
-        let units: Vec<super::Unit<'_>> =
-            subset.selected.iter().map(|s| super::Unit { record_id: &s.record_id, upstream_key: &s.unit_key, input: &inputs[s.input] }).collect();
-        let Some((values, c)) = tally.take(super::execute(&stage, &units, cache, progress))? else { continue };
-        counts.cached += c.cached;
-        counts.computed += c.computed;
-        for (s, (_, runs)) in subset.selected.iter().zip(values) {
+impl Stage for FlexibleSweepsStage {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+    fn version(&self) -> u32 {
+        VERSION
+    }
+    fn depends_on(&self) -> &'static [&'static str] {
+        &[super::RecordsStage::NAME]
+    }
+    fn outputs(&self) -> &'static [&'static str] {
+        &[OUTPUT]
+    }
+    fn wave(&self) -> Wave {
+        Wave::PerRecord
+    }
+    fn in_study(&self, study: &crate::study::Study) -> bool {
+        !study.flexible_sweeps.is_empty()
+    }
+    fn plan(&self, ctx: &PlanContext<'_>, _upstream: &Planned) -> anyhow::Result<StageState> {
+        let parts = Self::parts(ctx.study, ctx.records);
+        let named: Vec<(&str, &SweepRuns, &RecordsPlan)> = parts.iter().map(|(s, r)| (s.sweep.name.as_str(), s, r)).collect();
+        Ok(crate::plan::plan_structures(&named, ctx.records))
+    }
+    fn units_known_before_running(&self) -> bool {
+        true
+    }
+    fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<rockfrag_outputs::Table>> {
+        let mut rows = Vec::new();
+        super::execute_parts(&Self::parts(ctx.study, ctx.records), ctx, counts, |s, runs| {
             rows.extend(runs.into_iter().map(|mut r| {
                 r.record_id = s.record_id.clone();
                 r.rsn = s.matched.rsn().map(i64::from);
                 r
-            }));
-        }
+            }))
+        })?;
+        Ok(vec![rockfrag_outputs::tables::flexible_responses::flexible_responses_table(&rows)])
     }
-    tally.finish()?;
-    Ok((vec![rockfrag_outputs::tables::flexible_responses::flexible_responses_table(&rows)], counts))
+    /// The plots are a pure function of the table: redrawn when it was rewritten or a plot file
+    /// is missing.
+    fn after(&self, ctx: &StageContext<'_>, wrote: bool) -> anyhow::Result<()> {
+        if wrote || plot_files(ctx.out).iter().any(|f| !f.is_file()) {
+            write_plots(ctx.out)?;
+        }
+        Ok(())
+    }
 }
