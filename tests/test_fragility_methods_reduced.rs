@@ -13,7 +13,9 @@
 //! (4) comparison: median_over_ida = median / IDA median (exact), every method present;
 //! (5) statuses from the documented snake_case vocabulary only;
 //! (6) vulnerability: E[L | IM] recomputed from the fragilities table (sequential damage states,
-//!     P(DS ≥ k) = max over j ≥ k), tolerance 1e-12.
+//!     P(DS ≥ k) = max over j ≥ k), tolerance 1e-12;
+//! (7) the stage's progress (issue 12) counts record traces: its last line's done = total =
+//!     cloud-to-IDA fits + MSA stripe runs + IDA record traces counted from the tables (exact).
 mod common;
 use common::*;
 use std::collections::{BTreeMap, HashMap};
@@ -34,8 +36,10 @@ fn phi(z: f64) -> f64 {
 fn every_method_side_by_side_on_the_same_records() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("out");
-    let o = rockfrag(&["run", "--out", out.to_str().unwrap(), "--wall-records", "3", "-q"]);
+    // without -q and without a terminal: progress lines on stderr
+    let o = rockfrag(&["run", "--out", out.to_str().unwrap(), "--wall-records", "3"]);
     assert!(o.status.success(), "{:?}", text(&o));
+    let progress_done = text(&o).1.lines().filter(|l| l.starts_with("rockfrag: fragilities: done, ")).map(str::to_owned).collect::<Vec<_>>();
 
     let f = table(&out, "fragilities");
     let (fs, fc, fl, fi, fm, fset, fstatus) = (strings(&f, "structure"), strings(&f, "configuration"), strings(&f, "limit_state"), strings(&f, "im_name"), strings(&f, "method"), strings(&f, "record_set"), strings(&f, "status"));
@@ -73,6 +77,15 @@ fn every_method_side_by_side_on_the_same_records() {
         unique.dedup();
         assert_eq!(unique.len(), scales.len(), "{key:?}: a scale run twice");
     }
+    // (7) the fragilities stage's progress counts record traces: one per cloud-to-IDA fit (its
+    // fragilities rows), one per MSA stripe run (its points) and one per IDA record trace (the
+    // distinct records of its points), counted here from the tables; all of them done (exact)
+    let c2ida_fits = (0..f.num_rows()).filter(|&k| fm[k] == "cloud_to_ida").count();
+    let msa_runs = (0..p.num_rows()).filter(|&k| pm[k] == "msa").count();
+    let ida_traces = traces.keys().filter(|k| k.3 == "ida").map(|k| (&k.0, &k.1, &k.2, &k.5, &k.6)).collect::<std::collections::BTreeSet<_>>().len();
+    let expected = c2ida_fits + msa_runs + ida_traces;
+    let want = format!("rockfrag: fragilities: done, {expected}/{expected} units (100 %)");
+    assert!(progress_done.len() == 1 && progress_done[0].starts_with(&want), "{progress_done:?} vs {want}: c2IDA {c2ida_fits} + MSA {msa_runs} + IDA {ida_traces}");
     let caps = table(&out, "ida_capacities");
     let (cs, cc, cl, cm, cn, cr, cstatus) = (strings(&caps, "structure"), strings(&caps, "configuration"), strings(&caps, "limit_state"), strings(&caps, "method"), strings(&caps, "im_name"), strings(&caps, "record_id"), strings(&caps, "status"));
     let (cim, cscale, cset) = (floats(&caps, "im_at_dcr1"), floats(&caps, "scale_at_dcr1"), strings(&caps, "record_set"));

@@ -44,8 +44,18 @@ fn killed_run_then_rerun_equals_uninterrupted_run() {
             std::fs::remove_dir_all(shard.unwrap().path()).unwrap();
         }
     }
+    // a unit's temporary file of a writer killed two hours ago (an orphan: removed by the next
+    // plain run; the fresh one above may belong to a live writer and stays)
+    let first_shard = std::fs::read_dir(&spectra_cache).unwrap().next().unwrap().unwrap().path();
+    let orphan = first_shard.join(".0123.json.tmp-4242-0");
+    std::fs::write(&orphan, b"{\"half").unwrap();
+    std::fs::File::options().write(true).open(&orphan).unwrap().set_modified(std::time::SystemTime::now() - Duration::from_secs(7200)).unwrap();
+    let o = rockfrag(&["status", "--out", out.to_str().unwrap(), "--wall-records", "0"]);
+    assert!(text(&o).0.contains("2 temporary file(s) of interrupted writers") && text(&o).0.contains("1 older than"), "{:?}", text(&o));
     let o = rockfrag(&["run", "--out", out.to_str().unwrap(), "--wall-records", "0", "-q"]);
     assert!(o.status.success());
+    assert!(!orphan.exists(), "the orphaned temporary file is removed");
+    assert!(text(&o).1.contains("removed 1 temporary file(s)"), "{:?}", text(&o));
     std::fs::remove_file(out.join(".spectra.parquet.tmp-999")).unwrap();
     assert_eq!(published(&out), reference);
 }

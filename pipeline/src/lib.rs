@@ -41,6 +41,7 @@ pub mod design;
 pub mod hash;
 pub mod inputs;
 pub mod methods;
+pub mod orphans;
 pub mod plan;
 pub mod plots;
 pub mod plot_command;

@@ -336,6 +336,9 @@ fn print_report(report: &rockfrag::run::RunReport, out: &std::path::Path) -> any
         report.selected,
         report.rejected.len()
     )?;
+    if report.orphans_removed > 0 {
+        eprintln!("removed {} temporary file(s) left by interrupted writers", report.orphans_removed);
+    }
     for s in &report.stages {
         if s.wrote {
             outln!("  {:<8} written ({} computed, {} cached)", s.name, s.counts.computed, s.counts.cached)?;
@@ -426,6 +429,9 @@ fn real_main(cli: Cli) -> anyhow::Result<()> {
                 }
             }
             for line in rockfrag::status::shard_lines(&out) {
+                outln!("{line}")?;
+            }
+            if let Some(line) = rockfrag::status::orphan_line(&out) {
                 outln!("{line}")?;
             }
         }

@@ -114,12 +114,11 @@ impl StageProgress {
         }
     }
 
-    /// The stage is done: the bar is cleared; without a terminal a last line is printed when
-    /// any line was.
+    /// The stage is done: the bar is cleared; without a terminal a last line says how many
+    /// units were done in how long (every stage with units leaves one line in a batch log).
     pub fn finish_and_clear(&self) {
         self.bar.finish_and_clear();
-        let printed = self.last_line.lock().map(|l| l.is_some()).unwrap_or(false);
-        if self.lines && printed {
+        if self.lines && self.len > 0 {
             let done = self.done.load(Ordering::Relaxed);
             eprintln!("rockfrag: {}: done, {}", self.name, line_text(done, self.len, self.started.elapsed()));
         }

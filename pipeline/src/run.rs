@@ -62,6 +62,8 @@ pub struct RunReport {
     pub stages: Vec<StageReport>,
     /// Stages a shard left incomplete because other shards own some of their units.
     pub left_to_other_shards: Vec<String>,
+    /// Temporary files of killed writers removed before a plain run ([`crate::orphans`]).
+    pub orphans_removed: usize,
 }
 
 /// Write the stage's tables unless its key and outputs are already current; then record the
@@ -113,7 +115,11 @@ fn step(wave: Wave, share: Option<&crate::shard::Share>) -> Step {
 /// Run `study` into `options.out`.
 pub fn run(study: &Study, options: &RunOptions) -> anyhow::Result<RunReport> {
     let Some(share) = &options.share else {
-        return run_into(study, options, &options.out, Cache::in_output_dir(&options.out));
+        // temporary files of writers killed in an earlier run (never read; see crate::orphans)
+        let orphans = crate::orphans::remove_orphans(&options.out, crate::orphans::ORPHAN_AGE)?;
+        let mut report = run_into(study, options, &options.out, Cache::in_output_dir(&options.out))?;
+        report.orphans_removed = orphans;
+        return Ok(report);
     };
     // a shard: its marker says what it is doing, its tables go to its scratch folder
     let started = std::time::Instant::now();
@@ -171,7 +177,7 @@ fn run_into(study: &Study, options: &RunOptions, out: &Path, cache: Cache) -> an
             }
         }
     }
-    let report = RunReport { inputs: inputs.len(), selected: records.selected.len(), rejected: ingest.rejected.clone(), missing: ingest.missing.clone(), stages, left_to_other_shards: left.into_iter().map(|(_, n)| n).collect() };
+    let report = RunReport { inputs: inputs.len(), selected: records.selected.len(), rejected: ingest.rejected.clone(), missing: ingest.missing.clone(), stages, left_to_other_shards: left.into_iter().map(|(_, n)| n).collect(), orphans_removed: 0 };
     if share.is_some() {
         return Ok(report);
     }

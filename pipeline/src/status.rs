@@ -83,6 +83,21 @@ pub fn status(study: &Study, out: &Path) -> anyhow::Result<Vec<StageStatus>> {
         .collect())
 }
 
+/// Temporary files left under `out` by killed writers, if any: how many, and how many are old
+/// enough for the next plain run to remove ([`crate::orphans::ORPHAN_AGE`]).
+pub fn orphan_line(out: &Path) -> Option<String> {
+    let found = crate::orphans::temporary_files(out);
+    if found.is_empty() {
+        return None;
+    }
+    let old = found.iter().filter(|(_, a)| a.is_some_and(|a| a >= crate::orphans::ORPHAN_AGE)).count();
+    Some(format!(
+        "{} temporary file(s) of interrupted writers (never read as outputs); {old} older than {} s, removed by the next plain `rockfrag run`",
+        found.len(),
+        crate::orphans::ORPHAN_AGE.as_secs()
+    ))
+}
+
 /// The shards of a sharded run (from their markers): per wave, how many tasks completed,
 /// are running or were killed, and failed, with the units they computed, and which task failed.
 pub fn shard_lines(out: &Path) -> Vec<String> {

@@ -260,16 +260,15 @@ pub fn limit_states(study: &Study, runs: &[Run], records: &RecordsPlan, inputs: 
             }
         }
     }
-    // progress per structure × configuration × limit state (its record traces)
-    let bar = progress.bar(NAME, tasks.len());
+    // progress in record traces: each cloud-to-IDA fit, MSA stripe run and IDA record trace
+    let total: usize = tasks.iter().map(|(subject, _, _, group, ls)| fragility_methods::trace_units(study, subject.name(), group.len(), ls)).sum();
+    let bar = progress.bar(NAME, total);
     let results: Vec<anyhow::Result<MethodOutputs>> = tasks
         .par_iter()
         .map(|(subject, index, c, group, ls)| {
             let built = subject.build(*index)?;
-            let runner = RecordRunner { subject, index: *index, configuration: c, built: &built, group, selected: &selected, inputs, cache };
-            let out = limit_state(study, &runner, ls);
-            bar.inc(1);
-            out
+            let runner = RecordRunner { subject, index: *index, configuration: c, built: &built, group, selected: &selected, inputs, cache, progress: Some(&bar) };
+            limit_state(study, &runner, ls)
         })
         .collect();
     bar.finish_and_clear();
@@ -288,6 +287,7 @@ fn limit_state(study: &Study, runner: &RecordRunner<'_>, ls: &LimitState) -> any
     cloud_rows(runner, ls, "all", &mut out);
     for im in ls.cloud_to_ida_ims() {
         cloud_to_ida_of(runner, ls, im, &study.cloud_to_ida, "all", &mut out)?;
+        runner.traced();
     }
     if let Some(methods) = study.fragility_methods.as_ref().filter(|m| m.covers(runner.subject.name())) {
         let n = methods.records.map_or(runner.group.len(), |n| n.min(runner.group.len()));
@@ -311,6 +311,7 @@ fn methods_on_subset(study: &Study, runner: &RecordRunner<'_>, ls: &LimitState, 
         cloud_rows(&sub, ls, &record_set, out);
         for im in ls.cloud_to_ida_ims() {
             cloud_to_ida_of(&sub, ls, im, &study.cloud_to_ida, &record_set, out)?;
+            sub.traced();
         }
     }
     fragility_methods::run_methods(&sub, ls, methods, &record_set, out)

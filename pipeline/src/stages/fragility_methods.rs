@@ -60,6 +60,30 @@ impl MethodOutputs {
 /// Methods listed in the comparison, in table order.
 pub const COMPARED: [&str; 7] = ["cloud", "censored_cloud", "cloud_to_ida", "msa", "glm_probit", "glm_logit", "ida"];
 
+/// The progress units of one structure × configuration × limit state whose configuration has
+/// `records` runs at scale 1: one per cloud-to-IDA fit (on all records, and on the methods'
+/// records when they are fewer), one per MSA stripe × record, one per IDA record trace — what
+/// `limit_state` counts with [`RecordRunner::traced`].
+pub(crate) fn trace_units(study: &Study, structure: &str, records: usize, ls: &LimitState) -> usize {
+    let ims = ls.cloud_to_ida_ims();
+    let mut units = ims.len();
+    let Some(methods) = study.fragility_methods.as_ref().filter(|m| m.covers(structure)) else { return units };
+    let n = methods.records.map_or(records, |n| n.min(records));
+    if n < 2 {
+        return units;
+    }
+    if n != records {
+        units += ims.len();
+    }
+    for im in &ims {
+        units += methods.ladders.get(*im).map_or(0, |l| l.stripes().len() * n);
+    }
+    if methods.ladders.contains_key(hunt_im(&ims, methods)) {
+        units += n;
+    }
+    units
+}
+
 /// Run censored cloud, GLM, MSA and IDA for one limit state on `runner`'s records.
 pub(crate) fn run_methods(runner: &RecordRunner<'_>, ls: &LimitState, methods: &FragilityMethods, record_set: &str, out: &mut MethodOutputs) -> anyhow::Result<()> {
     let model = runner.group.first().map_or("", |r| r.model.as_str());
@@ -207,9 +231,12 @@ fn msa(runner: &RecordRunner<'_>, ls: &LimitState, im: &str, unit: &str, methods
         .map(|&(k, i)| {
             let im1 = runner.group[i].ims.get(im).copied().unwrap_or(f64::NAN);
             if !(im1.is_finite() && im1 > 0.0) {
+                runner.traced();
                 return Ok(None);
             }
-            outcome_at(runner, ls, i, levels[k] / im1).map(Some)
+            let outcome = outcome_at(runner, ls, i, levels[k] / im1).map(Some);
+            runner.traced();
+            outcome
         })
         .collect();
     let mut stripes: Vec<(Stripe, u64, u64)> = levels.iter().map(|&x| (Stripe { im: x, trials: 0, exceedances: 0 }, 0, 0)).collect();
@@ -305,34 +332,40 @@ fn ida(runner: &RecordRunner<'_>, ls: &LimitState, ims: &[&str], methods: &Fragi
         return Ok(());
     };
     let failure = std::sync::Mutex::new(None::<anyhow::Error>);
+    // one record's trace (progress: one unit, whatever its outcome)
+    let trace_record = |i: usize| -> RecordTrace {
+        let im1 = runner.group[i].ims.get(hunt).copied().unwrap_or(f64::NAN);
+        if !(im1.is_finite() && im1 > 0.0) {
+            return RecordTrace { record: i, trace: None, error: Some(format!("{hunt} of the record is {im1}")) };
+        }
+        let settings = match hunt_settings(ladder, im1, methods) {
+            Ok(s) => s,
+            Err(e) => return RecordTrace { record: i, trace: None, error: Some(e.to_string()) },
+        };
+        // the ladder's exact scales, so that the hunt reuses the MSA stripes' cached runs
+        let ladder_scales: Vec<f64> = (0..).map(|k| ladder.level(k)).take_while(|x| *x <= ladder.cap * (1.0 + 1e-12)).map(|x| x / im1).collect();
+        let snap = |s: f64| ladder_scales.iter().copied().find(|l| ((l - s) / l).abs() < 1e-9).unwrap_or(s);
+        let trace = rockfrag_fragility::trace_ida(&settings, |s| match outcome_at(runner, ls, i, snap(s)) {
+            // no demand at all (a rocking wall that does not uplift): below the limit
+            // state; the trace works in ln DCR, so it enters as NO_DEMAND_DCR
+            Ok(RerunOutcome::Dcr(d)) if d == 0.0 => RerunOutcome::Dcr(NO_DEMAND_DCR),
+            Ok(o) => o,
+            Err(e) => {
+                let message = format!("{e:#}");
+                if let Ok(mut f) = failure.lock() {
+                    f.get_or_insert(e);
+                }
+                RerunOutcome::NotConverged(message)
+            }
+        });
+        RecordTrace { record: i, trace: Some(trace), error: None }
+    };
     let traces: Vec<RecordTrace> = (0..runner.group.len())
         .into_par_iter()
         .map(|i| {
-            let im1 = runner.group[i].ims.get(hunt).copied().unwrap_or(f64::NAN);
-            if !(im1.is_finite() && im1 > 0.0) {
-                return RecordTrace { record: i, trace: None, error: Some(format!("{hunt} of the record is {im1}")) };
-            }
-            let settings = match hunt_settings(ladder, im1, methods) {
-                Ok(s) => s,
-                Err(e) => return RecordTrace { record: i, trace: None, error: Some(e.to_string()) },
-            };
-            // the ladder's exact scales, so that the hunt reuses the MSA stripes' cached runs
-            let ladder_scales: Vec<f64> = (0..).map(|k| ladder.level(k)).take_while(|x| *x <= ladder.cap * (1.0 + 1e-12)).map(|x| x / im1).collect();
-            let snap = |s: f64| ladder_scales.iter().copied().find(|l| ((l - s) / l).abs() < 1e-9).unwrap_or(s);
-            let trace = rockfrag_fragility::trace_ida(&settings, |s| match outcome_at(runner, ls, i, snap(s)) {
-                // no demand at all (a rocking wall that does not uplift): below the limit
-                // state; the trace works in ln DCR, so it enters as NO_DEMAND_DCR
-                Ok(RerunOutcome::Dcr(d)) if d == 0.0 => RerunOutcome::Dcr(NO_DEMAND_DCR),
-                Ok(o) => o,
-                Err(e) => {
-                    let message = format!("{e:#}");
-                    if let Ok(mut f) = failure.lock() {
-                        f.get_or_insert(e);
-                    }
-                    RerunOutcome::NotConverged(message)
-                }
-            });
-            RecordTrace { record: i, trace: Some(trace), error: None }
+            let t = trace_record(i);
+            runner.traced();
+            t
         })
         .collect();
     if let Some(e) = failure.into_inner().ok().flatten() {

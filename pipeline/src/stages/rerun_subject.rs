@@ -145,9 +145,18 @@ pub(crate) struct RecordRunner<'a> {
     pub inputs: &'a [InputFile],
     /// Cache.
     pub cache: &'a Cache,
+    /// The stage's progress, counted in record traces ([`super::fragility_methods::trace_units`]).
+    pub progress: Option<&'a crate::progress::StageProgress>,
 }
 
 impl RecordRunner<'_> {
+    /// One more record trace (or fit) done.
+    pub fn traced(&self) {
+        if let Some(p) = self.progress {
+            p.inc(1);
+        }
+    }
+
     fn selected_of(&self, i: usize) -> anyhow::Result<&SelectedRecord> {
         let id = self.group[i].record_id.as_str();
         self.selected.get(id).copied().ok_or_else(|| anyhow::anyhow!("record `{id}` not selected"))

@@ -160,7 +160,7 @@ pub fn stripe_demands(study: &Study, runs: &[Run], records: &RecordsPlan, inputs
             }
             let record_set = if n == group.len() { "all".to_owned() } else { format!("first_{n}") };
             let built = subject.build(index)?;
-            let runner = RecordRunner { subject, index, configuration: c, built: &built, group: &group[..n], selected: &selected, inputs, cache };
+            let runner = RecordRunner { subject, index, configuration: c, built: &built, group: &group[..n], selected: &selected, inputs, cache, progress: None };
             let jobs: Vec<(usize, usize)> = (0..levels.len()).flat_map(|k| (0..n).map(move |i| (k, i))).collect();
             let rows: Vec<anyhow::Result<Vec<StripeDemandRow>>> = jobs
                 .par_iter()
