@@ -26,10 +26,12 @@ struct SyntheticUnit {
 }
 
 /// A scratch folder removed when dropped.
-struct Scratch(std::path::PathBuf);
+/// A scratch folder removed when dropped.
+pub(crate) struct Scratch(pub(crate) std::path::PathBuf);
 
 impl Scratch {
-    fn path(&self) -> &Path {
+    /// The folder.
+    pub(crate) fn path(&self) -> &Path {
         &self.0
     }
 }

@@ -34,6 +34,7 @@
 pub mod archetypes;
 pub mod bench;
 pub mod bench_sharding;
+pub mod bench_study;
 pub mod cache;
 pub mod export;
 pub mod frames;

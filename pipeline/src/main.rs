@@ -300,6 +300,13 @@ enum Command {
         /// and wave-0 throughput with 1 and 2 shards of the study reduced to N wall records.
         #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "2")]
         sharding: Option<usize>,
+        /// Only the study benchmark (issue 14): the default study cold in a temporary folder —
+        /// wall time, per-stage times, peak resident memory — and its no-op rerun (minutes).
+        #[arg(long)]
+        study: bool,
+        /// With --study: reduce the fibre walls to their first N records.
+        #[arg(long, value_name = "N", requires = "study")]
+        wall_records: Option<usize>,
     },
 }
 
@@ -590,8 +597,12 @@ fn real_main(cli: Cli) -> anyhow::Result<()> {
             let written = rockfrag::plot_command::plot_file(&file, out)?;
             outln!("plot -> {}", written.display())?;
         }
-        Command::Bench { repeats, fibre_only, no_reference, sharding } => {
+        Command::Bench { repeats, fibre_only, no_reference, sharding, study, wall_records } => {
             outln!("rockfrag bench on {} thread(s)", rayon::current_num_threads())?;
+            if study {
+                out!("{}", rockfrag::bench_study::bench_study(wall_records, rayon::current_num_threads())?)?;
+                return Ok(());
+            }
             if let Some(n) = sharding {
                 out!("{}", rockfrag::bench_sharding::bench_sharding(n)?)?;
                 return Ok(());

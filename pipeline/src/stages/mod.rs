@@ -1,4 +1,4 @@
-//! The stage graph and the per-record executor.
+//! The stage graph, its stages and the per-record executor.
 //!
 //! ```text
 //!   record files ──► records ──► ims      ──► intensity_measures.parquet
@@ -21,8 +21,11 @@
 //!                       │                                       demand_hazard.parquet (+ demand_models)
 //!                       └──► records.parquet, rejected_records.parquet, missing_records.parquet
 //! ```
-//! Every stage has a name, a code version (bumped when its results would change) and JSON
-//! parameters. Work that is per record is cached per record under a *unit key*
+//! Every stage is one type in its own file implementing [`Stage`] ([`stage`]): name, code version
+//! (bumped when its results would change), JSON parameters, units and wave, execution and
+//! outputs; [`GRAPH`] lists them in execution order, `crate::plan` plans them and `crate::run`
+//! executes them. The per-record units of a stage implement [`PerRecordUnits`] and run through
+//! [`execute`] (parallel, cache-first, results in record-id order). Work that is per record is cached per record under a *unit key*
 //! `H(stage, version, params, upstream unit key)`; the stage key is
 //! `H(stage, version, params, upstream stage keys, all unit keys)`. Adding one record therefore
 //! recomputes only that record, and changing a stage's parameters recomputes only that stage
