@@ -32,7 +32,7 @@ pub fn bench_study(wall_records: Option<usize>, jobs: usize) -> anyhow::Result<S
             cmd.args(["--wall-records", &n.to_string()]);
         }
         let t = Instant::now();
-        let status = cmd.status().context("starting the study")?;
+        let status = cmd.stdout(std::process::Stdio::null()).status().context("starting the study")?;
         if !status.success() {
             bail!("the default study failed ({status})");
         }
