@@ -224,18 +224,19 @@ pub fn stale_reasons(name: &str, new: &StageState, state: &RunState, out: &Path,
     reasons
 }
 
-/// Plan a stage made of one per-record stage per structure, each over its own records (`parts`:
-/// structure name, stage, records), combined into one stage state (units keyed
-/// `structure/record_id`).
-pub fn plan_structures<S: PerRecordUnits>(parts: &[(&str, &S, &RecordsPlan)], records: &RecordsPlan) -> StageState {
+/// Plan a stage made of the units of several parts (one structure, wall or sweep each, named by
+/// `name`), each over its own records, combined into one stage state (units keyed
+/// `part/record_id`).
+pub fn plan_structures<S: PerRecordUnits>(parts: &[(S, RecordsPlan)], name: impl Fn(&S) -> &str, records: &RecordsPlan) -> StageState {
     let mut units = BTreeMap::new();
     let mut params = serde_json::Map::new();
-    for (name, stage, subset) in parts {
-        let (keys, _) = plan_per_record(*stage, subset);
+    for (stage, subset) in parts {
+        let name = name(stage);
+        let (keys, _) = plan_per_record(stage, subset);
         for (s, k) in subset.selected.iter().zip(keys) {
             units.insert(format!("{name}/{}", s.record_id), k);
         }
-        params.insert((*name).to_owned(), stage.params());
+        params.insert(name.to_owned(), stage.params());
     }
     let params = serde_json::Value::Object(params);
     let mut upstream_keys = vec![records.state.key.as_str()];

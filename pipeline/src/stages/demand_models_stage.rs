@@ -6,7 +6,7 @@
 //! p·PGV/(g·tanα), t_uni, PGV, PGA; walls and flexible oscillators — θmax and R·θ̈max (g) on t_uni,
 //! PGV, PGA. Overturned and non-completed runs are excluded and counted; runs without uplift
 //! (EDP = 0) are excluded as non-positive. A fit that cannot be made is a row with its reason.
-use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::stage::{PlanContext, Stage, StageContext, StageInfo, Wave};
 use super::ExecutionCounts;
 use crate::plan::{plan_aggregate, Planned};
 use crate::state::StageState;
@@ -35,21 +35,18 @@ pub const RUN_TABLES: &[&str] = &[
     <super::ImsUnits as super::PerRecordUnits>::NAME,
 ];
 
+/// What the graph knows of the stage.
+const INFO: StageInfo = StageInfo {
+    name: NAME,
+    version: VERSION,
+    depends_on: RUN_TABLES,
+    outputs: &["demand_models.parquet"],
+    wave: Wave::Merge,
+};
+
 impl Stage for DemandModelsStage {
-    fn name(&self) -> &'static str {
-        NAME
-    }
-    fn version(&self) -> u32 {
-        VERSION
-    }
-    fn depends_on(&self) -> &'static [&'static str] {
-        RUN_TABLES
-    }
-    fn outputs(&self) -> &'static [&'static str] {
-        &["demand_models.parquet"]
-    }
-    fn wave(&self) -> Wave {
-        Wave::Merge
+    fn info(&self) -> &'static StageInfo {
+        &INFO
     }
     fn in_study(&self, study: &Study) -> bool {
         super::has_structures(study)

@@ -24,7 +24,7 @@
 //! reported as a safe θ_max of 9α. The ground acceleration goes from the record's last sample
 //! to 0 linearly over one time step (one sample of 0 appended), not by a jump: with a jump the
 //! clutched oscillator's step size underflowed at the record's end (Lucerne, 5 of 120 runs).
-use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::stage::{PlanContext, Stage, StageContext, StageInfo, Wave};
 use super::{Configuration, ExecutionCounts, PerRecordUnits};
 use crate::plan::{Planned, RecordsPlan};
 use crate::state::StageState;
@@ -418,32 +418,24 @@ impl FlexibleSweepsStage {
     }
 }
 
+/// What the graph knows of the stage.
+const INFO: StageInfo = StageInfo {
+    name: NAME,
+    version: VERSION,
+    depends_on: &[super::RecordsStage::NAME],
+    outputs: &[OUTPUT],
+    wave: Wave::PerRecord,
+};
+
 impl Stage for FlexibleSweepsStage {
-    fn name(&self) -> &'static str {
-        NAME
-    }
-    fn version(&self) -> u32 {
-        VERSION
-    }
-    fn depends_on(&self) -> &'static [&'static str] {
-        &[super::RecordsStage::NAME]
-    }
-    fn outputs(&self) -> &'static [&'static str] {
-        &[OUTPUT]
-    }
-    fn wave(&self) -> Wave {
-        Wave::PerRecord
+    fn info(&self) -> &'static StageInfo {
+        &INFO
     }
     fn in_study(&self, study: &crate::study::Study) -> bool {
         !study.flexible_sweeps.is_empty()
     }
     fn plan(&self, ctx: &PlanContext<'_>, _upstream: &Planned) -> anyhow::Result<StageState> {
-        let parts = Self::parts(ctx.study, ctx.records);
-        let named: Vec<(&str, &SweepRuns, &RecordsPlan)> = parts.iter().map(|(s, r)| (s.sweep.name.as_str(), s, r)).collect();
-        Ok(crate::plan::plan_structures(&named, ctx.records))
-    }
-    fn units_known_before_running(&self) -> bool {
-        true
+        Ok(crate::plan::plan_structures(&Self::parts(ctx.study, ctx.records), |s| s.sweep.name.as_str(), ctx.records))
     }
     fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<rockfrag_outputs::Table>> {
         let mut rows = Vec::new();

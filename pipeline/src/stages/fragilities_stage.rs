@@ -18,7 +18,7 @@
 //!   state's `beta_modelling`, and the median rotated about `rotation_percentile` (Porter 2017).
 //! * **Vulnerability** (`[[vulnerability]]`): E[loss ratio | IM] from sequential damage states.
 use super::demand_models_stage::{edp_unit, groups, ims_of, Run, RUN_TABLES};
-use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::stage::{PlanContext, Stage, StageContext, StageInfo, Wave};
 use super::ExecutionCounts;
 use crate::plan::{plan_aggregate, Planned};
 use crate::state::StageState;
@@ -81,21 +81,18 @@ pub fn params(study: &Study) -> serde_json::Value {
     })
 }
 
+/// What the graph knows of the stage.
+const INFO: StageInfo = StageInfo {
+    name: NAME,
+    version: VERSION,
+    depends_on: RUN_TABLES,
+    outputs: OUTPUTS,
+    wave: Wave::Reruns,
+};
+
 impl Stage for FragilitiesStage {
-    fn name(&self) -> &'static str {
-        NAME
-    }
-    fn version(&self) -> u32 {
-        VERSION
-    }
-    fn depends_on(&self) -> &'static [&'static str] {
-        RUN_TABLES
-    }
-    fn outputs(&self) -> &'static [&'static str] {
-        OUTPUTS
-    }
-    fn wave(&self) -> Wave {
-        Wave::Reruns
+    fn info(&self) -> &'static StageInfo {
+        &INFO
     }
     fn in_study(&self, study: &Study) -> bool {
         super::has_structures(study)

@@ -2,7 +2,7 @@
 //! it (thesis eq 7.50, `hazard_results`), every demand model on that IM at EDP levels
 //! (λ(EDP > edp), `demand_hazard`), and the average annual loss ratio of every
 //! `[[vulnerability]]` function (`annual_losses`).
-use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::stage::{PlanContext, Stage, StageContext, StageInfo, Wave};
 use super::{ExecutionCounts, Structure};
 use crate::plan::{plan_aggregate, Planned};
 use crate::state::StageState;
@@ -16,21 +16,18 @@ use std::path::Path;
 #[derive(Debug, Clone, Copy, Default)]
 pub struct HazardStage;
 
+/// What the graph knows of the stage.
+const INFO: StageInfo = StageInfo {
+    name: NAME,
+    version: VERSION,
+    depends_on: &[super::fragilities_stage::NAME, super::demand_models_stage::NAME],
+    outputs: &["hazard_results.parquet", "demand_hazard.parquet", "annual_losses.parquet"],
+    wave: Wave::Merge,
+};
+
 impl Stage for HazardStage {
-    fn name(&self) -> &'static str {
-        NAME
-    }
-    fn version(&self) -> u32 {
-        VERSION
-    }
-    fn depends_on(&self) -> &'static [&'static str] {
-        &[super::fragilities_stage::NAME, super::demand_models_stage::NAME]
-    }
-    fn outputs(&self) -> &'static [&'static str] {
-        &["hazard_results.parquet", "demand_hazard.parquet", "annual_losses.parquet"]
-    }
-    fn wave(&self) -> Wave {
-        Wave::Merge
+    fn info(&self) -> &'static StageInfo {
+        &INFO
     }
     fn in_study(&self, study: &Study) -> bool {
         super::has_structures(study) && study.hazard.is_some()

@@ -1,5 +1,5 @@
 //! The `ims` stage: scalar intensity measures of each acceleration record.
-use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::stage::{PlanContext, Stage, StageContext, StageInfo, Wave};
 use super::{execute_parts, ExecutionCounts, PerRecordUnits};
 use crate::plan::{plan_per_record, Planned};
 use crate::state::StageState;
@@ -22,30 +22,24 @@ impl ImsStage {
     }
 }
 
+/// What the graph knows of the stage.
+const INFO: StageInfo = StageInfo {
+    name: ImsUnits::NAME,
+    version: ImsUnits::VERSION,
+    depends_on: &[super::RecordsStage::NAME],
+    outputs: &["intensity_measures.parquet"],
+    wave: Wave::PerRecord,
+};
+
 impl Stage for ImsStage {
-    fn name(&self) -> &'static str {
-        ImsUnits::NAME
-    }
-    fn version(&self) -> u32 {
-        ImsUnits::VERSION
-    }
-    fn depends_on(&self) -> &'static [&'static str] {
-        &[super::RecordsStage::NAME]
-    }
-    fn outputs(&self) -> &'static [&'static str] {
-        &["intensity_measures.parquet"]
-    }
-    fn wave(&self) -> Wave {
-        Wave::PerRecord
+    fn info(&self) -> &'static StageInfo {
+        &INFO
     }
     fn in_study(&self, _study: &Study) -> bool {
         true
     }
     fn plan(&self, ctx: &PlanContext<'_>, _upstream: &Planned) -> anyhow::Result<StageState> {
         Ok(plan_per_record(&Self::units(ctx.study), ctx.records).1)
-    }
-    fn units_known_before_running(&self) -> bool {
-        true
     }
     fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<Table>> {
         let mut rows = Vec::new();

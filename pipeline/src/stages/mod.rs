@@ -53,7 +53,7 @@ pub use ims_stage::{ImsStage, ImsUnits};
 pub use records_stage::{quantity_name, RecordSummary, RecordsStage};
 pub use responses_stage::{run_one, solver_settings, status_name, Configuration, LimitState, ResponsesStage, Structure, StructureRuns};
 pub use spectra_stage::{SpectraStage, SpectraUnits};
-pub use stage::{PlanContext, Stage, StageContext, Wave};
+pub use stage::{PlanContext, Stage, StageContext, StageInfo, Wave};
 pub use wall_profiles_stage::WallProfilesStage;
 pub use wall_responses_stage::{WallResponsesStage, WallRuns};
 

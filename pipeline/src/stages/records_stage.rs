@@ -5,7 +5,7 @@
 //! Invariant: every input is validated before anything is written — an invalid file (or a file
 //! a PEER search report lists that the download lacks) stops the run with the file and line
 //! named, unless `--keep-going`.
-use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::stage::{PlanContext, Stage, StageContext, StageInfo, Wave};
 use super::ExecutionCounts;
 use crate::cache::Cache;
 use crate::hash::stage_key;
@@ -281,27 +281,28 @@ pub fn ingest(study: &Study, cache: &Cache, keep_going: bool) -> anyhow::Result<
     Ok((inputs, records, Ingest { catalogue, rejected, rejected_rows, missing, missing_rows, counts }))
 }
 
+/// What the graph knows of the stage.
+const INFO: StageInfo = StageInfo {
+    name: RecordsStage::NAME,
+    version: RecordsStage::VERSION,
+    depends_on: &[],
+    outputs: &["records.parquet", "rejected_records.parquet", "missing_records.parquet"],
+    wave: Wave::PerRecord,
+};
+
 impl Stage for RecordsStage {
-    fn name(&self) -> &'static str {
-        Self::NAME
-    }
-    fn version(&self) -> u32 {
-        Self::VERSION
-    }
-    fn depends_on(&self) -> &'static [&'static str] {
-        &[]
-    }
-    fn outputs(&self) -> &'static [&'static str] {
-        &["records.parquet", "rejected_records.parquet", "missing_records.parquet"]
-    }
-    fn wave(&self) -> Wave {
-        Wave::PerRecord
+    fn info(&self) -> &'static StageInfo {
+        &INFO
     }
     fn in_study(&self, _study: &Study) -> bool {
         true
     }
     fn plan(&self, ctx: &PlanContext<'_>, _upstream: &Planned) -> anyhow::Result<StageState> {
         Ok(ctx.records.state.clone())
+    }
+    /// Its units are the input files' header summaries, not computations to count.
+    fn units_known_before_running(&self) -> bool {
+        false
     }
     fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<Table>> {
         *counts = ctx.ingest.counts;

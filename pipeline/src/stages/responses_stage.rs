@@ -5,7 +5,7 @@
 //! runs; the unit key covers the structure, its configurations, scale factors and solver
 //! settings, chained on the record's bytes. A run that does not converge is a row with its
 //! status, never an error.
-use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::stage::{PlanContext, Stage, StageContext, StageInfo, Wave};
 use super::{execute_parts, ExecutionCounts, PerRecordUnits};
 use crate::plan::{plan_structures, Planned};
 use crate::state::StageState;
@@ -164,32 +164,24 @@ impl ResponsesStage {
     }
 }
 
+/// What the graph knows of the stage.
+const INFO: StageInfo = StageInfo {
+    name: StructureRuns::NAME,
+    version: StructureRuns::VERSION,
+    depends_on: &[super::RecordsStage::NAME],
+    outputs: &["responses.parquet"],
+    wave: Wave::PerRecord,
+};
+
 impl Stage for ResponsesStage {
-    fn name(&self) -> &'static str {
-        StructureRuns::NAME
-    }
-    fn version(&self) -> u32 {
-        StructureRuns::VERSION
-    }
-    fn depends_on(&self) -> &'static [&'static str] {
-        &[super::RecordsStage::NAME]
-    }
-    fn outputs(&self) -> &'static [&'static str] {
-        &["responses.parquet"]
-    }
-    fn wave(&self) -> Wave {
-        Wave::PerRecord
+    fn info(&self) -> &'static StageInfo {
+        &INFO
     }
     fn in_study(&self, study: &Study) -> bool {
         super::has_structures(study)
     }
     fn plan(&self, ctx: &PlanContext<'_>, _upstream: &Planned) -> anyhow::Result<StageState> {
-        let parts = Self::parts(ctx.study, ctx.records);
-        let named: Vec<(&str, &StructureRuns, &crate::plan::RecordsPlan)> = parts.iter().map(|(s, r)| (s.structure.name.as_str(), s, r)).collect();
-        Ok(plan_structures(&named, ctx.records))
-    }
-    fn units_known_before_running(&self) -> bool {
-        true
+        Ok(plan_structures(&Self::parts(ctx.study, ctx.records), |s| s.structure.name.as_str(), ctx.records))
     }
     fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<Table>> {
         let mut rows: Vec<ResponseRow> = Vec::new();

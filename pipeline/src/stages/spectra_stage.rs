@@ -1,5 +1,5 @@
 //! The `spectra` stage: elastic response spectra of each acceleration record.
-use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::stage::{PlanContext, Stage, StageContext, StageInfo, Wave};
 use super::{execute_parts, ExecutionCounts, PerRecordUnits};
 use crate::plan::{plan_per_record, Planned};
 use crate::state::StageState;
@@ -36,30 +36,24 @@ impl SpectraStage {
     }
 }
 
+/// What the graph knows of the stage.
+const INFO: StageInfo = StageInfo {
+    name: SpectraUnits::NAME,
+    version: SpectraUnits::VERSION,
+    depends_on: &[super::RecordsStage::NAME],
+    outputs: &["spectra.parquet"],
+    wave: Wave::PerRecord,
+};
+
 impl Stage for SpectraStage {
-    fn name(&self) -> &'static str {
-        SpectraUnits::NAME
-    }
-    fn version(&self) -> u32 {
-        SpectraUnits::VERSION
-    }
-    fn depends_on(&self) -> &'static [&'static str] {
-        &[super::RecordsStage::NAME]
-    }
-    fn outputs(&self) -> &'static [&'static str] {
-        &["spectra.parquet"]
-    }
-    fn wave(&self) -> Wave {
-        Wave::PerRecord
+    fn info(&self) -> &'static StageInfo {
+        &INFO
     }
     fn in_study(&self, _study: &Study) -> bool {
         true
     }
     fn plan(&self, ctx: &PlanContext<'_>, _upstream: &Planned) -> anyhow::Result<StageState> {
         Ok(plan_per_record(&Self::units(ctx.study), ctx.records).1)
-    }
-    fn units_known_before_running(&self) -> bool {
-        true
     }
     fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<Table>> {
         let mut rows = Vec::new();

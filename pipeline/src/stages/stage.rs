@@ -92,27 +92,54 @@ impl<'a> StageContext<'a> {
     }
 }
 
+/// What the graph knows of a stage without a study: one constant per stage file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StageInfo {
+    /// Stage name (its cache folder, its key in `state.json` and `manifest.json`).
+    pub name: &'static str,
+    /// Code version, bumped whenever its results would change.
+    pub version: u32,
+    /// Stages whose tables or units it reads.
+    pub depends_on: &'static [&'static str],
+    /// Tables it writes (file names in the output folder).
+    pub outputs: &'static [&'static str],
+    /// The wave its units belong to.
+    pub wave: Wave,
+}
+
 /// One stage of the graph. Implementations are unit structs listed in [`super::GRAPH`]; what a
 /// stage needs of the study comes through its contexts.
 pub trait Stage: Sync {
+    /// Name, code version, inputs, outputs and wave.
+    fn info(&self) -> &'static StageInfo;
     /// Stage name: its cache folder and its key in `state.json` and `manifest.json`.
-    fn name(&self) -> &'static str;
+    fn name(&self) -> &'static str {
+        self.info().name
+    }
     /// Code version, bumped whenever its results would change.
-    fn version(&self) -> u32;
+    fn version(&self) -> u32 {
+        self.info().version
+    }
     /// Stages whose tables or units it reads.
-    fn depends_on(&self) -> &'static [&'static str];
+    fn depends_on(&self) -> &'static [&'static str] {
+        self.info().depends_on
+    }
     /// Tables it writes (file names in the output folder).
-    fn outputs(&self) -> &'static [&'static str];
+    fn outputs(&self) -> &'static [&'static str] {
+        self.info().outputs
+    }
     /// The wave its units belong to.
-    fn wave(&self) -> Wave;
+    fn wave(&self) -> Wave {
+        self.info().wave
+    }
     /// Whether the study has this stage at all (e.g. `hazard` only with `[hazard]`).
     fn in_study(&self, study: &Study) -> bool;
     /// The expected state (key, parameters, units) given the upstream stages planned before it.
     fn plan(&self, ctx: &PlanContext<'_>, upstream: &Planned) -> anyhow::Result<StageState>;
     /// Whether [`Stage::plan`] lists the stage's units (so `rockfrag status` can count them in
-    /// the cache); reruns follow from the fits and are not known before running.
+    /// the cache): those of wave 0; reruns follow from the fits and are not known before running.
     fn units_known_before_running(&self) -> bool {
-        false
+        self.wave() == Wave::PerRecord
     }
     /// The stage's tables, every unit taken from the cache or computed (and cached at once);
     /// `counts` receives how many of each. A shard leaves a unit another shard owns alone and

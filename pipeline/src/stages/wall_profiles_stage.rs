@@ -30,7 +30,7 @@
 //!
 //! The stage key covers the records stage key (every record's bytes and the study's selection),
 //! the selection settings, the buildings and the walls' run parameters.
-use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::stage::{PlanContext, Stage, StageContext, StageInfo, Wave};
 use super::{execute, ExecutionCounts, PerRecordUnits, RecordsStage, Unit};
 use crate::plan::Planned;
 use crate::state::StageState;
@@ -259,21 +259,18 @@ fn wall_of<'a>(study: &'a crate::study::Study, name: &str) -> anyhow::Result<&'a
 #[derive(Debug, Clone, Copy, Default)]
 pub struct WallProfilesStage;
 
+/// What the graph knows of the stage.
+const INFO: StageInfo = StageInfo {
+    name: NAME,
+    version: VERSION,
+    depends_on: &[RecordsStage::NAME],
+    outputs: OUTPUTS,
+    wave: Wave::Reruns,
+};
+
 impl Stage for WallProfilesStage {
-    fn name(&self) -> &'static str {
-        NAME
-    }
-    fn version(&self) -> u32 {
-        VERSION
-    }
-    fn depends_on(&self) -> &'static [&'static str] {
-        &[RecordsStage::NAME]
-    }
-    fn outputs(&self) -> &'static [&'static str] {
-        OUTPUTS
-    }
-    fn wave(&self) -> Wave {
-        Wave::Reruns
+    fn info(&self) -> &'static StageInfo {
+        &INFO
     }
     fn in_study(&self, study: &crate::study::Study) -> bool {
         study.wall_profiles.is_some()

@@ -7,7 +7,7 @@
 //! archetype (every parameter), configurations, scale factors and solver settings, chained on
 //! the record's bytes. A run that fails to converge is a row with `status = failed` and its step
 //! and reason, never an error.
-use super::stage::{PlanContext, Stage, StageContext, Wave};
+use super::stage::{PlanContext, Stage, StageContext, StageInfo, Wave};
 use super::{execute_parts, ExecutionCounts, PerRecordUnits};
 use crate::plan::{limited, plan_structures, Planned, RecordsPlan};
 use crate::state::StageState;
@@ -29,32 +29,24 @@ impl WallResponsesStage {
     }
 }
 
+/// What the graph knows of the stage.
+const INFO: StageInfo = StageInfo {
+    name: WallRuns::NAME,
+    version: WallRuns::VERSION,
+    depends_on: &[super::RecordsStage::NAME],
+    outputs: &["wall_responses.parquet", "wall_storey_peaks.parquet"],
+    wave: Wave::PerRecord,
+};
+
 impl Stage for WallResponsesStage {
-    fn name(&self) -> &'static str {
-        WallRuns::NAME
-    }
-    fn version(&self) -> u32 {
-        WallRuns::VERSION
-    }
-    fn depends_on(&self) -> &'static [&'static str] {
-        &[super::RecordsStage::NAME]
-    }
-    fn outputs(&self) -> &'static [&'static str] {
-        &["wall_responses.parquet", "wall_storey_peaks.parquet"]
-    }
-    fn wave(&self) -> Wave {
-        Wave::PerRecord
+    fn info(&self) -> &'static StageInfo {
+        &INFO
     }
     fn in_study(&self, study: &Study) -> bool {
         super::has_structures(study)
     }
     fn plan(&self, ctx: &PlanContext<'_>, _upstream: &Planned) -> anyhow::Result<StageState> {
-        let parts = Self::parts(ctx.study, ctx.records);
-        let named: Vec<(&str, &WallRuns, &RecordsPlan)> = parts.iter().map(|(s, r)| (s.wall.name.as_str(), s, r)).collect();
-        Ok(plan_structures(&named, ctx.records))
-    }
-    fn units_known_before_running(&self) -> bool {
-        true
+        Ok(plan_structures(&Self::parts(ctx.study, ctx.records), |s| s.wall.name.as_str(), ctx.records))
     }
     fn execute(&self, ctx: &StageContext<'_>, counts: &mut ExecutionCounts) -> anyhow::Result<Vec<Table>> {
         let mut rows: Vec<WallResponseRow> = Vec::new();
