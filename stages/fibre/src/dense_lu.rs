@@ -12,8 +12,8 @@ pub struct DenseLu {
     lu: Vec<f64>,
     piv: Vec<usize>,
     work: Vec<f64>,
-    /// Row-wise nonzero pattern of the factors (CSR offsets/columns): strict lower part of `L`
-    /// and strict upper part of `U`, columns ascending. Only exact zeros are skipped, so the
+    /// Nonzero pattern of the factors (CSR offsets/indices): strict lower part of `L` by columns
+    /// (rows ascending) and strict upper part of `U` by rows (columns ascending). Only exact zeros are skipped, so the
     /// sparse loops perform the same floating-point operations in the same order as dense ones.
     l_start: Vec<usize>,
     l_entries: Vec<(usize, f64)>,
@@ -46,13 +46,24 @@ impl DenseLu {
         // invalidate the sparsity pattern until this factorisation succeeds
         self.l_start.clear();
         self.u_start.clear();
-        let mut scale = 0.0f64;
         for (j, column) in m.as_slice().chunks_exact(n).enumerate() {
             for (row, &v) in self.lu.chunks_exact_mut(n).zip(column) {
                 row[j] = v;
-                scale = scale.max(v.abs());
             }
         }
+        // max |m_ij| in eight independent lanes (a maximum is exact whatever the order, so this
+        // is the running maximum without its n²-long dependency chain)
+        let mut lanes = [0.0f64; 8];
+        let chunks = m.as_slice().chunks_exact(8);
+        for &v in chunks.remainder() {
+            lanes[0] = lanes[0].max(v.abs());
+        }
+        for c in chunks {
+            for (l, &v) in lanes.iter_mut().zip(c) {
+                *l = l.max(v.abs());
+            }
+        }
+        let scale = lanes.iter().fold(0.0f64, |s, &l| s.max(l));
         for (i, p) in self.piv.iter_mut().enumerate() {
             *p = i;
         }
@@ -60,11 +71,12 @@ impl DenseLu {
         for k in 0..n {
             let mut p = k;
             let mut best = self.lu[k * n + k].abs();
-            for i in (k + 1)..n {
-                let v = self.lu[i * n + k].abs();
+            let below = self.lu.get((k + 1) * n + k..).unwrap_or(&[]);
+            for (i, x) in below.iter().step_by(n).enumerate() {
+                let v = x.abs();
                 if v > best {
                     best = v;
-                    p = i;
+                    p = k + 1 + i;
                 }
             }
             if best <= tiny || !best.is_finite() {
@@ -82,8 +94,7 @@ impl DenseLu {
             // Updates by exact zeros of the pivot row are no-ops: skip them.
             self.row_nz.clear();
             self.row_nz.extend(((k + 1)..n).filter(|&j| row_k[j] != 0.0));
-            for i in 0..(n - k - 1) {
-                let row_i = &mut tail[i * n..i * n + n];
+            for row_i in tail.chunks_exact_mut(n) {
                 if row_i[k] == 0.0 {
                     continue; // l = 0: the row is unchanged (its stored ±0 factor is skipped too)
                 }
@@ -112,13 +123,15 @@ impl DenseLu {
         // Sparse forward/back substitution over the stored nonzero pattern (same operation order
         // as the dense loops, exact zeros skipped).
         let work = &mut self.work[..n];
+        // Forward substitution by columns: row i receives `work[i] -= l_ij·work[j]` for j
+        // ascending, exactly the operations of the row-wise loop in the same order, but the
+        // updates of one column are independent (no dependency chain through a running sum).
         let (l_start, l_entries) = (&self.l_start[..], &self.l_entries[..]);
-        for (i, w) in l_start.windows(2).enumerate() {
-            let mut s = work[i];
-            for &(j, l) in &l_entries[w[0]..w[1]] {
-                s -= l * work[j];
+        for (j, w) in l_start.windows(2).enumerate() {
+            let x = work[j];
+            for &(i, l) in &l_entries[w[0]..w[1]] {
+                work[i] -= l * x;
             }
-            work[i] = s;
         }
         let (u_start, u_entries, diag) = (&self.u_start[..], &self.u_entries[..], &self.diag[..]);
         for (i, w) in u_start.windows(2).enumerate().rev() {
@@ -131,22 +144,26 @@ impl DenseLu {
         b[..n].copy_from_slice(&self.work[..n]);
     }
 
-    /// Copy the factors' entries (all of them if `dense`, else only the nonzeros) row by row,
-    /// columns ascending, into the CSR arrays used by [`Self::solve`].
+    /// Copy the factors' entries (all of them if `dense`, else only the nonzeros) into the CSR
+    /// arrays used by [`Self::solve`]: the strict lower part of `L` column by column (rows
+    /// ascending), the strict upper part of `U` row by row (columns ascending).
     fn store_pattern(&mut self, dense: bool) {
         let n = self.n;
         self.l_start.clear();
         self.l_entries.clear();
         self.u_start.clear();
         self.u_entries.clear();
-        for i in 0..n {
-            let row = &self.lu[i * n..i * n + n];
+        for j in 0..n {
             self.l_start.push(self.l_entries.len());
-            for (j, &v) in row.iter().enumerate().take(i) {
+            for i in (j + 1)..n {
+                let v = self.lu[i * n + j];
                 if dense || v != 0.0 {
-                    self.l_entries.push((j, v));
+                    self.l_entries.push((i, v));
                 }
             }
+        }
+        for i in 0..n {
+            let row = &self.lu[i * n..i * n + n];
             self.u_start.push(self.u_entries.len());
             for (j, &v) in row.iter().enumerate().skip(i + 1) {
                 if dense || v != 0.0 {

@@ -18,14 +18,21 @@ pub struct FibreSection {
     positions: Vec<f64>,
     areas: Vec<f64>,
     fibres: Vec<EppMaterial>,
+    /// `(N, M, region signature)` of the trial state, computed by [`Self::set_trial`] in the same
+    /// pass as the fibre strains (same operations and order as [`Self::section_forces`] and
+    /// [`Self::region_signature`] compute them); `None` after anything else changed the fibres.
+    cache: Option<(f64, f64, u64)>,
 }
+
+const SIGNATURE_SEED: u64 = 0xcbf2_9ce4_8422_2325;
+const SIGNATURE_PRIME: u64 = 0x100_0000_01b3;
 
 impl FibreSection {
     /// Section of fibres at `positions` (m, ascending) with `areas` (m²), modulus `modulus`
     /// (kN/m³ = stress per metre of closure) and yield stress `yield_stress` (kPa).
     pub fn new(dofs: [Option<usize>; 4], positions: Vec<f64>, areas: Vec<f64>, modulus: f64, yield_stress: f64) -> Self {
         let fibres = positions.iter().map(|_| EppMaterial::new(EppKind::CompressionGap, modulus, yield_stress)).collect();
-        Self { dofs, positions, areas, fibres }
+        Self { dofs, positions, areas, fibres, cache: None }
     }
     /// Number of fibres.
     pub fn n_fibres(&self) -> usize {
@@ -41,6 +48,7 @@ impl FibreSection {
     }
     /// Mutable fibre materials (tests sample random committed states).
     pub fn fibres_mut(&mut self) -> &mut [EppMaterial] {
+        self.cache = None;
         &mut self.fibres
     }
     /// Set the trial displacements (v_f, θ_f, v_b, θ_b).
@@ -48,13 +56,24 @@ impl FibreSection {
     pub fn set_trial(&mut self, u: &[f64; 4]) {
         let dv = u[2] - u[0];
         let dt = u[3] - u[1];
-        for (f, y) in self.fibres.iter_mut().zip(&self.positions) {
+        let (mut n, mut m) = (0.0, 0.0);
+        let mut h = SIGNATURE_SEED;
+        for ((f, y), a) in self.fibres.iter_mut().zip(&self.positions).zip(&self.areas) {
             f.set_trial_strain(dv + dt * y);
+            let (stress, _, region) = f.trial();
+            let force = a * stress;
+            n += force;
+            m += force * y;
+            h = (h ^ region as u64).wrapping_mul(SIGNATURE_PRIME);
         }
+        self.cache = Some((n, m, h));
     }
     /// Axial force N (> 0 tension) and moment M (about the centreline) of the trial state.
     #[inline]
     pub fn section_forces(&self) -> (f64, f64) {
+        if let Some((n, m, _)) = self.cache {
+            return (n, m);
+        }
         let (mut n, mut m) = (0.0, 0.0);
         for ((f, y), a) in self.fibres.iter().zip(&self.positions).zip(&self.areas) {
             let force = a * f.stress();
@@ -94,17 +113,22 @@ impl FibreSection {
     }
     /// A signature of the fibres' regions (changes when any fibre changes branch).
     pub fn region_signature(&self) -> u64 {
-        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        if let Some((_, _, h)) = self.cache {
+            return h;
+        }
+        let mut h: u64 = SIGNATURE_SEED;
         for f in &self.fibres {
-            h = (h ^ f.trial().2 as u64).wrapping_mul(0x100_0000_01b3);
+            h = (h ^ f.trial().2 as u64).wrapping_mul(SIGNATURE_PRIME);
         }
         h
     }
-    /// Commit all fibres.
+    /// Commit all fibres (a moved plastic offset re-evaluates a fibre's trial state, so the
+    /// cached section forces are dropped).
     pub fn commit(&mut self) {
         for f in &mut self.fibres {
             f.commit();
         }
+        self.cache = None;
     }
     /// Whether any fibre has ever yielded (crushed).
     pub fn crushed(&self) -> bool {

@@ -76,7 +76,8 @@
 //! reused while convergence is fast (a modified Newton, refactorised at the current state as soon
 //! as the residual ratio exceeds 1/8 or a material branch — fibre contact, yield, slack tendon,
 //! fuse — differs from the factorised one, after a damping switch or a step-size change; one
-//! cached factorisation per clutch state); converged when `‖R‖∞ ≤ 1e-2 kN` and the last or the
+//! cached factorisation per clutch state; plain full Newton is an option,
+//! [`TransientSettings::with_full_newton`]); converged when `‖R‖∞ ≤ 1e-2 kN` and the last or the
 //! next correction is `≤ 1e-8 m` (defaults);
 //! fallbacks: backtracking line search, then halving the step; a step that still fails ends the
 //! run with [`TransientStatus::Failed`] `{step, time, reason}` and the response so far (never an

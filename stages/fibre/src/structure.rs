@@ -67,11 +67,14 @@ fn scatter_vec<const N: usize>(dofs: &[Option<usize>; N], fe: &[f64; N], f: &mut
 
 #[inline]
 fn scatter_mat<const N: usize>(dofs: &[Option<usize>; N], ke: &[[f64; N]; N], k: &mut DMatrix<f64>, scale: f64) {
+    // column-major storage: entry (i, j) at j·nrows + i (the same additions as `k[(i, j)] +=`)
+    let rows = k.nrows();
+    let ks = k.as_mut_slice();
     for (a, da) in dofs.iter().enumerate() {
-        if let Some(i) = da {
+        if let Some(i) = *da {
             for (b, db) in dofs.iter().enumerate() {
-                if let Some(j) = db {
-                    k[(*i, *j)] += scale * ke[a][b];
+                if let Some(j) = *db {
+                    ks[j * rows + i] += scale * ke[a][b];
                 }
             }
         }
@@ -131,7 +134,7 @@ impl Structure {
     pub fn evaluate(&mut self, u: &[f64], f: &mut [f64], mut k: Option<&mut DMatrix<f64>>) {
         f.iter_mut().for_each(|x| *x = 0.0);
         if let Some(k) = k.as_deref_mut() {
-            k.fill(0.0);
+            k.as_mut_slice().fill(0.0);
         }
         for b in &mut self.beams {
             b.set_trial(&gather(&b.dofs, u));
@@ -177,6 +180,34 @@ impl Structure {
                     if let Some(k) = k.as_deref_mut() {
                         scatter_mat(&fuse.dofs, &fuse.tangent(), k, 1.0);
                     }
+                }
+            }
+        }
+    }
+
+    /// Assemble the tangent of the elements' current trial states into `k` (overwritten): the
+    /// tangent [`Self::evaluate`] assembles, without setting the trial state again.
+    pub fn assemble_tangent(&self, k: &mut DMatrix<f64>) {
+        k.as_mut_slice().fill(0.0);
+        for b in &self.beams {
+            scatter_mat(&b.dofs, &b.tangent(), k, 1.0);
+        }
+        for s in &self.sections {
+            scatter_mat(&s.dofs, &s.tangent(), k, 1.0);
+        }
+        for s in &self.springs {
+            scatter_mat(&s.dofs, &s.tangent(), k, 1.0);
+        }
+        for t in &self.tendons {
+            scatter_mat(&t.dofs, &t.tangent(), k, 1.0);
+        }
+        for s in &self.soils {
+            scatter_mat(&s.dofs, &s.tangent(), k, 1.0);
+        }
+        for ine in &self.inerters {
+            if let Some((_, fuse)) = ine.fuse.as_ref() {
+                if ine.engaged {
+                    scatter_mat(&fuse.dofs, &fuse.tangent(), k, 1.0);
                 }
             }
         }

@@ -54,6 +54,11 @@ pub struct TransientSettings {
     terminal_reset: TerminalReset,
     #[serde(skip_serializing_if = "Option::is_none")]
     adaptive: Option<AdaptiveStepping>,
+    /// Plain full Newton (tangent reassembled and refactorised at every iteration) instead of
+    /// the default modified Newton; serialised only when set, so default settings serialise as
+    /// before.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    full_newton: bool,
 }
 
 /// The acceleration a fused inerter terminal is given when it is reset after a step taken
@@ -89,12 +94,14 @@ struct TransientSettingsRaw {
     terminal_reset: TerminalReset,
     #[serde(default)]
     adaptive: Option<AdaptiveStepping>,
+    #[serde(default)]
+    full_newton: bool,
 }
 
 impl TryFrom<TransientSettingsRaw> for TransientSettings {
     type Error = FibreError;
     fn try_from(r: TransientSettingsRaw) -> Result<Self, FibreError> {
-        Ok(TransientSettings::new(r.dt, r.force_tolerance, r.displacement_tolerance, r.max_iterations, r.max_halvings, r.line_search, r.record_history)?.with_terminal_reset(r.terminal_reset).with_adaptive(r.adaptive))
+        Ok(TransientSettings::new(r.dt, r.force_tolerance, r.displacement_tolerance, r.max_iterations, r.max_halvings, r.line_search, r.record_history)?.with_terminal_reset(r.terminal_reset).with_adaptive(r.adaptive).with_full_newton(r.full_newton))
     }
 }
 
@@ -104,9 +111,14 @@ impl Default for TransientSettings {
     /// needed a third residual evaluation after the correction had already fallen below 1e-8 m,
     /// for the same peaks to 3–4 digits), `displacement_tolerance = 1e-8 m`,
     /// `max_iterations = 25`, `max_halvings = 8`, line search on, no history,
-    /// [`TerminalReset::FloorAcceleration`] (spec item 7), fixed steps.
+    /// [`TerminalReset::FloorAcceleration`] (spec item 7), fixed steps, and the modified Newton
+    /// of [`integrate`] (the factorised effective stiffness reused while convergence is fast and
+    /// no material branch changes: about one factorisation per 8–13 steps on the thesis walls
+    /// instead of one per iteration, for peaks equal to plain full Newton's —
+    /// [`Self::with_full_newton`] — to ~1e-6 relative on drifts, see
+    /// `tests/test_transient_modified_newton_matches_full_newton.rs`).
     fn default() -> Self {
-        Self { dt: 1e-3, force_tolerance: 1e-2, displacement_tolerance: 1e-8, max_iterations: 25, max_halvings: 8, line_search: true, record_history: false, terminal_reset: TerminalReset::FloorAcceleration, adaptive: None }
+        Self { dt: 1e-3, force_tolerance: 1e-2, displacement_tolerance: 1e-8, max_iterations: 25, max_halvings: 8, line_search: true, record_history: false, terminal_reset: TerminalReset::FloorAcceleration, adaptive: None, full_newton: false }
     }
 }
 
@@ -129,7 +141,7 @@ impl TransientSettings {
         if max_halvings > 30 {
             return Err(bad("max_halvings", max_halvings as f64, "<= 30"));
         }
-        Ok(Self { dt, force_tolerance, displacement_tolerance, max_iterations, max_halvings, line_search, record_history, terminal_reset: TerminalReset::default(), adaptive: None })
+        Ok(Self { dt, force_tolerance, displacement_tolerance, max_iterations, max_halvings, line_search, record_history, terminal_reset: TerminalReset::default(), adaptive: None, full_newton: false })
     }
     /// Time step (s).
     pub fn dt(&self) -> f64 {
@@ -180,6 +192,17 @@ impl TransientSettings {
     /// Same settings with adaptive time stepping (`Some`) or fixed steps of [`Self::dt`] (`None`).
     pub fn with_adaptive(mut self, adaptive: Option<AdaptiveStepping>) -> Self {
         self.adaptive = adaptive;
+        self
+    }
+    /// Whether every Newton iteration reassembles and refactorises the tangent (plain full
+    /// Newton). `false` (the default): the modified Newton of [`integrate`], which reuses the
+    /// factorised tangent while convergence is fast and no material branch has changed.
+    pub fn full_newton(&self) -> bool {
+        self.full_newton
+    }
+    /// Same settings with plain full Newton (`true`) or the default modified Newton (`false`).
+    pub fn with_full_newton(mut self, full: bool) -> Self {
+        self.full_newton = full;
         self
     }
 }
@@ -287,10 +310,13 @@ struct Workspace {
     soil_pos: Vec<[usize; 9]>,
     beam_pos: Vec<[usize; 36]>,
     diag_pos: Vec<usize>,
-    /// Nonzero entries of `c` (CSR, columns ascending) used by the damping product `C·v`.
+    /// Nonzero entries of the soil-only `c` (CSR, columns ascending): the damping product `C·v`
+    /// while Rayleigh damping is off.
     cz_start: Vec<usize>,
     cz_col: Vec<usize>,
     cz_val: Vec<f64>,
+    /// The soil dashpots' (constant) entries on the pattern of `c`.
+    c_soil: Vec<f64>,
     /// Whether `c` currently holds the Rayleigh-free (soil-only, constant) damping matrix.
     c_without_rayleigh: bool,
     /// Cached factorisations, one per step level and clutch state (index `2·level + slot`,
@@ -337,6 +363,7 @@ impl Workspace {
             cz_start: Vec::with_capacity(n + 1),
             cz_col: Vec::with_capacity(n * n),
             cz_val: Vec::with_capacity(n * n),
+            c_soil: Vec::new(),
             c_without_rayleigh: false,
             lu: (0..caches).map(|_| DenseLu::new(n)).collect(),
             factor_valid: vec![false; caches],
@@ -398,29 +425,50 @@ impl Workspace {
             out
         }
         self.soil_pos = s.soils.iter().map(|soil| block::<3, 9>(&soil.dofs, &pos)).collect();
+        self.c_soil.clear();
         self.beam_pos = s.beams.iter().map(|b| block::<6, 36>(&b.dofs, &pos)).collect();
         self.c_without_rayleigh = false;
     }
 
-    /// Rebuild `c` from the structure's current state and gather its nonzero entries (compact
-    /// CSR, columns ascending). Entries outside the pattern are structurally zero, and the
-    /// product `C·v` keeps the dense row order and skips only exact zeros, so it is bit-identical
-    /// to the dense product. Without Rayleigh damping `C` holds only the (constant) soil
-    /// dashpots, so it is not rebuilt while Rayleigh damping stays off.
+    /// Rebuild `c` from the structure's current state. The soil dashpots are constant: their
+    /// entries (`c_soil`, and its nonzeros `cz_*` for the product while Rayleigh damping is off)
+    /// are gathered once; with Rayleigh damping `c = c_soil + α·M + β·K_beams` is summed entry by
+    /// entry in [`Structure::damping_matrix`]'s order (bit-identical), and the product `C·v` runs
+    /// over the whole pattern (an exact zero entry adds ±0 to a sum that starts at +0, which
+    /// changes nothing, so it is bit-identical to the dense product too). Without Rayleigh
+    /// damping `C` holds only the soil dashpots, so it is not rebuilt while it stays off.
     fn refresh_damping(&mut self, s: &Structure) {
         if !self.rayleigh_active && self.c_without_rayleigh {
             return;
         }
-        // the entries of Structure::damping_matrix, summed in its order (bit-identical)
-        self.c_val.iter_mut().for_each(|x| *x = 0.0);
-        for (soil, pos) in s.soils.iter().zip(&self.soil_pos) {
-            let d = soil.damping_matrix();
-            for (k, &p) in pos.iter().enumerate() {
-                if p != usize::MAX {
-                    self.c_val[p] += d[k / 3][k % 3];
+        if self.c_soil.len() != self.c_val.len() {
+            // the entries of Structure::damping_matrix, summed in its order (bit-identical)
+            self.c_soil.clear();
+            self.c_soil.resize(self.c_val.len(), 0.0);
+            for (soil, pos) in s.soils.iter().zip(&self.soil_pos) {
+                let d = soil.damping_matrix();
+                for (k, &p) in pos.iter().enumerate() {
+                    if p != usize::MAX {
+                        self.c_soil[p] += d[k / 3][k % 3];
+                    }
                 }
             }
+            self.cz_start.clear();
+            self.cz_col.clear();
+            self.cz_val.clear();
+            for i in 0..self.n {
+                self.cz_start.push(self.cz_col.len());
+                for k in self.c_start[i]..self.c_start[i + 1] {
+                    let v = self.c_soil[k];
+                    if v != 0.0 {
+                        self.cz_col.push(self.c_col[k]);
+                        self.cz_val.push(v);
+                    }
+                }
+            }
+            self.cz_start.push(self.cz_col.len());
         }
+        self.c_val.copy_from_slice(&self.c_soil);
         if self.rayleigh_active {
             let (alpha, beta) = s.rayleigh;
             if alpha != 0.0 {
@@ -440,21 +488,6 @@ impl Workspace {
             }
         }
         self.c_without_rayleigh = !self.rayleigh_active;
-        self.cz_start.clear();
-        self.cz_col.clear();
-        self.cz_val.clear();
-        for i in 0..self.n {
-            self.cz_start.push(self.cz_col.len());
-            for k in self.c_start[i]..self.c_start[i + 1] {
-                let j = self.c_col[k];
-                let v = self.c_val[k];
-                if v != 0.0 {
-                    self.cz_col.push(j);
-                    self.cz_val.push(v);
-                }
-            }
-        }
-        self.cz_start.push(self.cz_col.len());
     }
 
     /// Index of the factorisation cache of the current level and clutch state.
@@ -488,7 +521,9 @@ impl Workspace {
         }
         let mut norm = 0.0f64;
         let (vt, at, f) = (&self.vt[..n], &self.at[..n], &self.f[..n]);
-        let (start, col, val) = (&self.cz_start[..n + 1], &self.cz_col[..], &self.cz_val[..]);
+        // C·v: with Rayleigh damping over the whole pattern of `c`, without it over the soil
+        // dashpots' nonzeros (see `refresh_damping`)
+        let (start, col, val) = if self.c_without_rayleigh { (&self.cz_start[..n + 1], &self.cz_col[..], &self.cz_val[..]) } else { (&self.c_start[..n + 1], &self.c_col[..], &self.c_val[..]) };
         let (p, mg, mass) = (&s.static_load[..n], &s.ground_mass[..n], &self.mass[..n]);
         for (i, r) in self.r[..n].iter_mut().enumerate() {
             let mut cv = 0.0;
@@ -563,8 +598,8 @@ impl Workspace {
             // A refactorisation known to be needed before the residual is evaluated (no valid
             // factorisation for this clutch state and step) assembles the tangent in the same pass.
             let c = self.cache();
-            let stale = !self.factor_valid[c] || self.factor_dt[c] != dt;
-            let mut norm = self.residual(s, dt, ag, stale);
+            let stale = settings.full_newton || !self.factor_valid[c] || self.factor_dt[c] != dt;
+            let norm = self.residual(s, dt, ag, stale);
             if !norm.is_finite() {
                 return Err(format!("non-finite residual at iteration {it}"));
             }
@@ -587,12 +622,15 @@ impl Workspace {
             // Reuse the factorised tangent while it keeps converging fast (ratio < 1/8).
             // ... and refactorise as soon as a material branch differs from the factorised one
             // (contact, yield, slack): the stale tangent would converge slowly there.
-            let slow = (it > 0 && norm > 0.125 * prev_norm) || s.region_signature() != self.factor_sig[c];
+            let sig = s.region_signature();
+            let slow = (it > 0 && norm > 0.125 * prev_norm) || sig != self.factor_sig[c];
             if stale {
-                self.factorise(s.region_signature(), dt, stats)?;
+                self.factorise(sig, dt, stats)?;
             } else if slow {
-                norm = self.residual(s, dt, ag, true);
-                self.factorise(s.region_signature(), dt, stats)?;
+                // the elements hold the trial state of this iterate: assemble their tangent (the
+                // residual and its norm are those just computed)
+                s.assemble_tangent(&mut self.kt);
+                self.factorise(sig, dt, stats)?;
             }
             self.du.copy_from_slice(&self.r);
             self.lu[c].solve(&mut self.du);
