@@ -32,7 +32,7 @@ use crate::plan::{RecordsPlan, SelectedRecord};
 use crate::study::Study;
 use rayon::prelude::*;
 use rockfrag_cloud::{fit_power_law, CloudPoint as DemandPoint};
-use rockfrag_fragility::{cloud_to_ida, CloudFit, CloudPoint, CloudToIdaSettings, CloudToIdaStatus, ExclusionReason, MleSettings, Rerun, RerunOutcome};
+use rockfrag_fragility::{CloudFit, CloudPoint, CloudToIdaSettings, CloudToIdaStatus, ExclusionReason, MleSettings, Rerun, RerunOutcome};
 use rockfrag_outputs::tables::fragilities::FragilityRow;
 use rockfrag_outputs::tables::fragility_comparison::ComparisonRow;
 use rockfrag_outputs::tables::ida_capacities::IdaCapacityRow;
@@ -434,8 +434,29 @@ fn cloud_to_ida_of(runner: &RecordRunner<'_>, ls: &LimitState, im: &str, setting
             return Ok(());
         }
     };
+    // the selected records' traces are independent: traced in parallel, each with its own log,
+    // the logs joined in selection order (the result does not depend on the thread count)
     let mut rerun = LoggedRerun { runner, ls, im, log: Vec::new(), failure: None };
-    let result = cloud_to_ida(&points, &fit, settings, &mut rerun);
+    let result = rockfrag_fragility::cloud_to_ida_with(&points, &fit, settings, |selected| {
+        let traced: Vec<_> = selected
+            .par_iter()
+            .map(|p| {
+                let mut own = LoggedRerun { runner, ls, im, log: Vec::new(), failure: None };
+                let t = rockfrag_fragility::trace_record(*p, settings, &mut own);
+                (t, own)
+            })
+            .collect();
+        traced
+            .into_iter()
+            .map(|(t, own)| {
+                rerun.log.extend(own.log);
+                if rerun.failure.is_none() {
+                    rerun.failure = own.failure;
+                }
+                t
+            })
+            .collect()
+    });
     if let Some(e) = rerun.failure {
         return Err(e.context(format!("cloud-to-IDA rerun of `{structure}` / `{c}`")));
     }

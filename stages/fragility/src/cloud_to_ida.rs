@@ -284,6 +284,60 @@ pub fn cloud_to_ida<R: Rerun + ?Sized>(
     settings: &CloudToIdaSettings,
     rerun: &mut R,
 ) -> Result<CloudToIdaResult, FragilityError> {
+    cloud_to_ida_with(points, fit, settings, |selected| {
+        selected
+            .iter()
+            .map(|p| trace_record(*p, settings, rerun))
+            .collect()
+    })
+}
+
+/// One selected record's rerun trace, as [`trace_record`] returns it for
+/// [`cloud_to_ida_with`] (opaque).
+#[derive(Debug)]
+pub struct TracedRecord {
+    trace: RecordTrace,
+    points: Vec<IdaPoint>,
+    outcome: Trace,
+    /// Smallest `|ln DCR|` among its reruns (reported when it did not converge).
+    min_abs_ln_dcr: f64,
+}
+
+/// Traces one selected record (its cloud point `point`) by reruns, as
+/// [`cloud_to_ida`] does for each selected record in turn. A record's trace
+/// depends on its own reruns only, so the selected records may be traced in
+/// any order or at the same time (each with its own `rerun`).
+pub fn trace_record<R: Rerun + ?Sized>(point: CloudPoint, settings: &CloudToIdaSettings, rerun: &mut R) -> TracedRecord {
+    let mut record = RecordRun::new(point);
+    let mut points = Vec::new();
+    let outcome = record.trace(settings, rerun, &mut points);
+    let trace = RecordTrace {
+        record: point.record,
+        reruns: record.reruns,
+        final_abs_ln_dcr: record.last_abs_ln_dcr(),
+        converged: record.converged,
+        estimate_scale: None,
+    };
+    TracedRecord { trace, points, outcome, min_abs_ln_dcr: record.min_abs_ln_dcr() }
+}
+
+/// [`cloud_to_ida`] with the selected records traced by `trace_all`: it gets
+/// the selected cloud points (selection order) and returns
+/// [`trace_record`]'s result for each, in that order — sequentially, as
+/// [`cloud_to_ida`] does, or in parallel; the result is the same.
+///
+/// # Errors
+/// Those of [`cloud_to_ida`]; a `trace_all` that returns another number of
+/// traces than it was given points is [`FragilityError::EmptyData`].
+pub fn cloud_to_ida_with<F>(
+    points: &[CloudPoint],
+    fit: &CloudFit,
+    settings: &CloudToIdaSettings,
+    trace_all: F,
+) -> Result<CloudToIdaResult, FragilityError>
+where
+    F: FnOnce(&[CloudPoint]) -> Vec<TracedRecord>,
+{
     validate_points(points)?;
     let selection = select(points, fit, settings);
     let mut result = CloudToIdaResult {
@@ -304,25 +358,20 @@ pub fn cloud_to_ida<R: Rerun + ?Sized>(
         traces: Vec::with_capacity(selection.indices.len()),
         status: CloudToIdaStatus::Complete,
     };
-    for &i in &selection.indices {
-        let p = points[i];
-        let mut record = RecordRun::new(p);
-        let outcome = record.trace(settings, rerun, &mut result.points);
-        let mut trace = RecordTrace {
-            record: p.record,
-            reruns: record.reruns,
-            final_abs_ln_dcr: record.last_abs_ln_dcr(),
-            converged: record.converged,
-            estimate_scale: None,
-        };
+    let selected: Vec<CloudPoint> = selection.indices.iter().map(|&i| points[i]).collect();
+    let traced = trace_all(&selected);
+    if traced.len() != selected.len() {
+        return Err(FragilityError::EmptyData);
+    }
+    for (p, t) in selected.iter().zip(traced) {
+        let TracedRecord { mut trace, points: record_points, outcome, min_abs_ln_dcr } = t;
+        result.points.extend(record_points);
         match outcome {
             Trace::Estimate { im, scale } => {
                 result.im_at_dcr1.push((p.record, im));
                 trace.estimate_scale = Some(scale);
-                if !record.converged {
-                    result
-                        .not_within_tolerance
-                        .push((p.record, record.min_abs_ln_dcr()));
+                if !trace.converged {
+                    result.not_within_tolerance.push((p.record, min_abs_ln_dcr));
                 }
             }
             Trace::Excluded { scale, reason } => result.excluded.push(Exclusion {
@@ -365,6 +414,7 @@ pub fn cloud_to_ida_from_cloud<R: Rerun + ?Sized>(
     cloud_to_ida(points, &fit, settings, rerun)
 }
 
+#[derive(Debug)]
 enum Trace {
     Estimate { im: f64, scale: f64 },
     Excluded { scale: f64, reason: ExclusionReason },

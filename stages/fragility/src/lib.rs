@@ -23,7 +23,8 @@
 //!   `Stalled`, `Degenerate` with a [`DegenerateReason`]).
 //! * [`CloudPoint`], [`CloudFit`] — cloud data and `ln DCR = ln a + b ln IM`.
 //! * [`CloudToIdaSettings`], [`Rerun`] / [`RerunOutcome`] / [`RerunWithIm`], [`cloud_to_ida`] /
-//!   [`cloud_to_ida_from_cloud`] → [`CloudToIdaResult`] ([`IdaPoint`],
+//!   [`cloud_to_ida_from_cloud`] / [`cloud_to_ida_with`] (the selected records traced by the
+//!   caller, e.g. in parallel, each by [`trace_record`]) → [`CloudToIdaResult`] ([`IdaPoint`],
 //!   [`BoxHalfWidths`], [`Exclusion`], [`RecordTrace`], [`CloudToIdaStatus`]
 //!   with [`CloudToIdaStatus::advice`]); [`eligible_with_max_scale`].
 //! * [`Stripe`], [`fit_msa`] — multiple-stripe analysis (binomial MLE);
@@ -271,7 +272,7 @@ mod vulnerability;
 
 pub use cloud_fit::{CloudFit, CloudPoint};
 pub use cloud_to_ida::{
-    cloud_to_ida, cloud_to_ida_from_cloud, CloudToIdaResult, CloudToIdaStatus, Exclusion,
+    cloud_to_ida, cloud_to_ida_from_cloud, cloud_to_ida_with, trace_record, TracedRecord, CloudToIdaResult, CloudToIdaStatus, Exclusion,
     ExclusionReason, IdaPoint, RecordTrace, Rerun, RerunOutcome, RerunWithIm,
 };
 pub use empirical::{empirical_exceedance, EmpiricalPoint};
