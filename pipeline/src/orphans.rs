@@ -41,12 +41,17 @@ pub fn temporary_files(out: &Path) -> Vec<(PathBuf, Option<Duration>)> {
     found
 }
 
+/// Whether a temporary file of age `age` (`None`: unknown) is an orphan at threshold `threshold`.
+pub fn is_orphan(age: Option<Duration>, threshold: Duration) -> bool {
+    age.is_some_and(|a| a >= threshold)
+}
+
 /// Remove the temporary files under `out` older than `age`; returns how many were removed.
 /// A file that vanished meanwhile (another process removed or renamed it) is not an error.
 pub fn remove_orphans(out: &Path, age: Duration) -> anyhow::Result<usize> {
     let mut removed = 0;
     for (path, file_age) in temporary_files(out) {
-        if file_age.is_some_and(|a| a >= age) {
+        if is_orphan(file_age, age) {
             match std::fs::remove_file(&path) {
                 Ok(()) => removed += 1,
                 Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}

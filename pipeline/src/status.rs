@@ -90,7 +90,7 @@ pub fn orphan_line(out: &Path) -> Option<String> {
     if found.is_empty() {
         return None;
     }
-    let old = found.iter().filter(|(_, a)| a.is_some_and(|a| a >= crate::orphans::ORPHAN_AGE)).count();
+    let old = found.iter().filter(|(_, a)| crate::orphans::is_orphan(*a, crate::orphans::ORPHAN_AGE)).count();
     Some(format!(
         "{} temporary file(s) of interrupted writers (never read as outputs); {old} older than {} s, removed by the next plain `rockfrag run`",
         found.len(),
