@@ -117,6 +117,32 @@ impl TimoshenkoBeam {
         f[5] += m2;
         f
     }
+    /// `K_t·x`: the global tangent of the trial state times `x`, without forming `K_t`
+    /// (`K_t x = b_N·(EA/L_0·b_N·x + μ z·x) + z·(N L_n z·x + μ b_N·x − q_1 − q_2) + q_1 e₃ + q_2 e₆`,
+    /// `μ = (M1+M2)/L_n`, `q = D_b·(x₃ − z·x, x₆ − z·x)`).
+    #[inline]
+    pub fn tangent_product(&self, x: &[f64; 6]) -> [f64; 6] {
+        let (bn, z) = self.vectors();
+        let [n, m1, m2] = self.basic_force;
+        let msum = (m1 + m2) / self.ln;
+        let mut pn = 0.0;
+        let mut pz = 0.0;
+        for k in 0..6 {
+            pn += bn[k] * x[k];
+            pz += z[k] * x[k];
+        }
+        let (p1, p2) = (x[2] - pz, x[5] - pz);
+        let (q1, q2) = (self.k11 * p1 + self.k12 * p2, self.k12 * p1 + self.k11 * p2);
+        let a = self.axial * pn + msum * pz;
+        let b = n * self.ln * pz + msum * pn - q1 - q2;
+        let mut out = [0.0; 6];
+        for k in 0..6 {
+            out[k] = bn[k] * a + z[k] * b;
+        }
+        out[2] += q1;
+        out[5] += q2;
+        out
+    }
     /// Global tangent of the trial state.
     #[inline]
     pub fn tangent(&self) -> [[f64; 6]; 6] {

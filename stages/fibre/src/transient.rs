@@ -15,7 +15,11 @@
 //! at a damping switch, refactorised after a step-size change; otherwise it is reassembled at the
 //! current state. Converged at an iterate when `‖R‖∞ ≤ force_tolerance` and either the last
 //! correction or the correction it produces has `‖Δu‖∞ ≤ displacement_tolerance` (the latter
-//! saves the confirming evaluation). Fallbacks:
+//! saves the confirming evaluation); the correction is bounded without solving for it when
+//! `‖K_eff⁻¹‖∞·‖R‖∞ ≤ displacement_tolerance`, with the factorisation's upper bound on
+//! `‖K_eff⁻¹‖∞` ([`DenseLu::inverse_norm_bound`]; counted in
+//! [`SolverStatistics::bounded_convergences`]), which saves the solve and accepts the same state.
+//! Fallbacks:
 //! backtracking line search on `‖R‖∞` (if enabled), then halving the step (up to
 //! `max_halvings` times); a step that still fails ends the run with
 //! [`TransientStatus::Failed`] and everything computed so far. Steps are fixed (`dt`, the
@@ -27,8 +31,10 @@
 //! released now is reset to zero fuse force moving with floor 1: `x_t = u_1 − δ_p`,
 //! `ẋ_t = u̇_1`, and `ẍ_t = ü_1` (spec item 7, [`TerminalReset::FloorAcceleration`], the
 //! default) or `ẍ_t = F_fuse/m_r = 0` ([`TerminalReset::Equilibrium`], an option); Rayleigh
-//! damping is on iff no base edge is open (spec item 6); `C` is rebuilt (`α·M + β·K_beams` at the
-//! converged state, plus the soil dashpots). Floor accelerations are reported in g of
+//! damping is on iff no base edge is open (spec item 6); `C` is that of the converged state
+//! (`α·M + β·K_beams` with the beams' tangents there, plus the soil dashpots): the residual's
+//! damping force `C·v` is summed element by element from a copy of the converged beams, and `C`
+//! itself is assembled only when `K_eff` is next factorised. Floor accelerations are reported in g of
 //! [`rockfrag_records::STANDARD_GRAVITY`] (9.80665 m/s², as the records are converted).
 
 use nalgebra::DMatrix;
@@ -39,6 +45,7 @@ use crate::dense_lu::DenseLu;
 use crate::error::FibreError;
 use crate::model::FibreWall;
 use crate::structure::Structure;
+use crate::timoshenko_beam::TimoshenkoBeam;
 
 /// Transient solver settings (validated on construction and deserialisation).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -249,6 +256,10 @@ pub struct SolverStatistics {
     /// Adaptive stepping: steps rejected to bisect a clutch or contact event.
     #[serde(default)]
     pub event_rejections: usize,
+    /// Newton iterations accepted without a final solve, because the bound on the correction
+    /// they would produce was below the displacement tolerance (see [`integrate`]).
+    #[serde(default)]
+    pub bounded_convergences: usize,
     /// Smallest step taken (s).
     #[serde(default)]
     pub min_step: f64,
@@ -319,6 +330,12 @@ struct Workspace {
     c_soil: Vec<f64>,
     /// Whether `c` currently holds the Rayleigh-free (soil-only, constant) damping matrix.
     c_without_rayleigh: bool,
+    /// The beam-columns at the last converged state (Rayleigh's β·K_beams is their tangent),
+    /// and whether `c_val` is older than that state (rebuilt only when `K_eff` is factorised).
+    beam_snapshot: Vec<TimoshenkoBeam>,
+    damping_stale: bool,
+    /// Scratch: the damping force `C·v` of the trial velocities.
+    cv: Vec<f64>,
     /// Cached factorisations, one per step level and clutch state (index `2·level + slot`,
     /// slot 1 = all inerters engaged); fixed steps use level 0 only.
     lu: Vec<DenseLu>,
@@ -365,6 +382,9 @@ impl Workspace {
             cz_val: Vec::with_capacity(n * n),
             c_soil: Vec::new(),
             c_without_rayleigh: false,
+            beam_snapshot: s.beams.clone(),
+            damping_stale: true,
+            cv: vec![0.0; n],
             lu: (0..caches).map(|_| DenseLu::new(n)).collect(),
             factor_valid: vec![false; caches],
             factor_dt: vec![0.0; caches],
@@ -437,7 +457,8 @@ impl Workspace {
     /// over the whole pattern (an exact zero entry adds ±0 to a sum that starts at +0, which
     /// changes nothing, so it is bit-identical to the dense product too). Without Rayleigh
     /// damping `C` holds only the soil dashpots, so it is not rebuilt while it stays off.
-    fn refresh_damping(&mut self, s: &Structure) {
+    fn rebuild_damping(&mut self, s: &Structure) {
+        self.damping_stale = false;
         if !self.rayleigh_active && self.c_without_rayleigh {
             return;
         }
@@ -477,7 +498,7 @@ impl Workspace {
                 }
             }
             if beta != 0.0 {
-                for (b, pos) in s.beams.iter().zip(&self.beam_pos) {
+                for (b, pos) in self.beam_snapshot.iter().zip(&self.beam_pos) {
                     let kb = b.tangent();
                     for (k, &p) in pos.iter().enumerate() {
                         if p != usize::MAX {
@@ -488,6 +509,65 @@ impl Workspace {
             }
         }
         self.c_without_rayleigh = !self.rayleigh_active;
+    }
+
+    /// Record the converged state's damping (after every accepted step): the beams whose tangent
+    /// gives Rayleigh's `β·K_beams` while Rayleigh damping is on. `c` itself is rebuilt from them
+    /// only when `K_eff` is next factorised ([`Self::rebuild_damping`]); the residual's damping
+    /// force is computed element by element ([`Self::damping_force`]).
+    fn snapshot_damping(&mut self, s: &Structure) {
+        if self.rayleigh_active {
+            self.beam_snapshot.clone_from_slice(&s.beams);
+            self.damping_stale = true;
+        } else if !self.c_without_rayleigh {
+            self.damping_stale = true;
+        }
+    }
+
+    /// `cv ← C·vt` for the damping of the last converged state: the soil dashpots' nonzeros,
+    /// plus, while Rayleigh damping is on, `α·M·v` and `β·K_b·v_b` of every beam-column
+    /// ([`TimoshenkoBeam::tangent_product`], without forming `K_b`).
+    fn damping_force(&mut self, s: &Structure) {
+        let n = self.n;
+        let vt = &self.vt[..n];
+        let cv = &mut self.cv[..n];
+        if self.cz_start.len() == n + 1 {
+            for (i, out) in cv.iter_mut().enumerate() {
+                let (lo, hi) = (self.cz_start[i], self.cz_start[i + 1]);
+                let mut sum = 0.0;
+                for (&j, &c) in self.cz_col[lo..hi].iter().zip(&self.cz_val[lo..hi]) {
+                    sum += c * vt[j];
+                }
+                *out = sum;
+            }
+        } else {
+            cv.fill(0.0);
+        }
+        if !self.rayleigh_active {
+            return;
+        }
+        let (alpha, beta) = s.rayleigh;
+        if alpha != 0.0 {
+            for ((out, &m), &v) in cv.iter_mut().zip(&s.mass[..n]).zip(vt) {
+                *out += alpha * m * v;
+            }
+        }
+        if beta != 0.0 {
+            for b in &self.beam_snapshot {
+                let mut x = [0.0; 6];
+                for (x, d) in x.iter_mut().zip(&b.dofs) {
+                    if let Some(i) = d {
+                        *x = vt[*i];
+                    }
+                }
+                let f = b.tangent_product(&x);
+                for (fk, d) in f.iter().zip(&b.dofs) {
+                    if let Some(i) = d {
+                        cv[*i] += beta * fk;
+                    }
+                }
+            }
+        }
     }
 
     /// Index of the factorisation cache of the current level and clutch state.
@@ -508,7 +588,8 @@ impl Workspace {
         self.slot = usize::from(s.inerters.iter().all(|i| i.engaged));
     }
 
-    /// Residual at trial `ut` for step `dt`, load `P_static − M_g ü_g`; returns ‖R‖∞.
+    /// Residual at trial `ut` for step `dt`, load `P_static − M_g ü_g`; returns ‖R‖∞ (NaN if
+    /// any entry is not finite).
     fn residual(&mut self, s: &mut Structure, dt: f64, ag: f64, tangent: bool) -> f64 {
         let n = self.n;
         s.evaluate(&self.ut, &mut self.f, if tangent { Some(&mut self.kt) } else { None });
@@ -519,31 +600,34 @@ impl Workspace {
             *at = c1 * d - c3 * v - a;
             *vt = c2 * d - v;
         }
-        let mut norm = 0.0f64;
-        let (vt, at, f) = (&self.vt[..n], &self.at[..n], &self.f[..n]);
-        // C·v: with Rayleigh damping over the whole pattern of `c`, without it over the soil
-        // dashpots' nonzeros (see `refresh_damping`)
-        let (start, col, val) = if self.c_without_rayleigh { (&self.cz_start[..n + 1], &self.cz_col[..], &self.cz_val[..]) } else { (&self.c_start[..n + 1], &self.c_col[..], &self.c_val[..]) };
+        self.damping_force(s);
+        let (at, f, cv) = (&self.at[..n], &self.f[..n], &self.cv[..n]);
         let (p, mg, mass) = (&s.static_load[..n], &s.ground_mass[..n], &self.mass[..n]);
         for (i, r) in self.r[..n].iter_mut().enumerate() {
-            let mut cv = 0.0;
-            for (&j, &c) in col[start[i]..start[i + 1]].iter().zip(&val[start[i]..start[i + 1]]) {
-                cv += c * vt[j];
-            }
-            *r = p[i] - mg[i] * ag - mass[i] * at[i] - cv - f[i];
+            *r = p[i] - mg[i] * ag - mass[i] * at[i] - cv[i] - f[i];
         }
         for &t in &self.constrained {
             self.r[t] = 0.0;
         }
-        for i in 0..n {
-            norm = norm.max(self.r[i].abs());
+        let mut norm = 0.0f64;
+        let mut finite = true;
+        for &r in &self.r[..n] {
+            finite &= r.is_finite();
+            norm = norm.max(r.abs());
         }
-        norm
+        if finite {
+            norm
+        } else {
+            f64::NAN
+        }
     }
 
-    fn factorise(&mut self, sig: u64, dt: f64, stats: &mut SolverStatistics) -> Result<(), String> {
+    fn factorise(&mut self, s: &Structure, sig: u64, dt: f64, stats: &mut SolverStatistics) -> Result<(), String> {
         let n = self.n;
         let (c1, c2) = (4.0 / (dt * dt), 2.0 / dt);
+        if self.damping_stale {
+            self.rebuild_damping(s);
+        }
         // K_eff = K_t + 2/Δt·C + 4/Δt²·M: C only on its (sparse) pattern
         self.keff.as_mut_slice().copy_from_slice(self.kt.as_slice());
         for i in 0..n {
@@ -624,13 +708,22 @@ impl Workspace {
             // (contact, yield, slack): the stale tangent would converge slowly there.
             let sig = s.region_signature();
             let slow = (it > 0 && norm > 0.125 * prev_norm) || sig != self.factor_sig[c];
+            // Converged without the solve when the correction it would produce is bounded below
+            // the tolerance: ‖Δu‖∞ ≤ ‖K_eff⁻¹‖∞·‖R‖∞ with the factorisation's bound on
+            // ‖K_eff⁻¹‖∞ (the same factorisation the solve would use: not stale, not slow). The
+            // accepted state is the one the solve-and-check below would accept, except when the
+            // correction is within round-off of the tolerance.
+            if !stale && !slow && norm <= settings.force_tolerance && self.lu[c].inverse_norm_bound() * norm <= settings.displacement_tolerance * (1.0 - 1e-9) {
+                stats.bounded_convergences += 1;
+                return Ok(());
+            }
             if stale {
-                self.factorise(sig, dt, stats)?;
+                self.factorise(s, sig, dt, stats)?;
             } else if slow {
                 // the elements hold the trial state of this iterate: assemble their tangent (the
                 // residual and its norm are those just computed)
                 s.assemble_tangent(&mut self.kt);
-                self.factorise(sig, dt, stats)?;
+                self.factorise(s, sig, dt, stats)?;
             }
             self.du.copy_from_slice(&self.r);
             self.lu[c].solve(&mut self.du);
@@ -727,7 +820,7 @@ impl Workspace {
             stats.damping_switches += 1;
             self.factor_valid.iter_mut().for_each(|v| *v = false);
         }
-        self.refresh_damping(s);
+        self.snapshot_damping(s);
     }
 
     /// Advance from `t0` by `dt`, halving on failure up to `depth_left` times.
@@ -806,7 +899,8 @@ pub fn integrate(
     let u0 = structure.u.clone();
     structure.evaluate(&u0, &mut w.f, None);
     w.rayleigh_active = !structure.uplifted();
-    w.refresh_damping(structure);
+    w.snapshot_damping(structure);
+    w.rebuild_damping(structure);
     observer(&StepView { time: 0.0, ground_acceleration: ag0, u: &w.u, v: &w.v, a: &w.a, mass: &w.mass, rayleigh_active: w.rayleigh_active }, structure);
     if let Some(adaptive) = settings.adaptive() {
         let status = integrate_adaptive(&mut w, structure, &ground, duration, adaptive, settings, &mut stats, observer);
@@ -1041,5 +1135,51 @@ pub fn run_transient(wall: &FibreWall, ground_acceleration_m_s2: &[f64], record_
         uplift_fraction: if total_time > 0.0 { uplift_time / total_time } else { 0.0 },
         stats,
         history,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::archetype::WallArchetype;
+
+    /// The residual's element-by-element damping force equals the assembled damping matrix
+    /// ([`Structure::damping_matrix`], an independent dense assembly) times the velocities, with
+    /// and without Rayleigh damping, on every thesis wall and configuration, also after the
+    /// state has moved away from the initial one (deflected beams: the tangent's geometric
+    /// terms). Tolerance 1e-12 of the largest entry of `C·v` (summation order differs).
+    #[test]
+    fn damping_force_equals_assembled_damping_matrix_product() {
+        for storeys in [3, 6, 9] {
+            let archetype = WallArchetype::thesis(storeys).unwrap();
+            for configuration in archetype.configurations().iter().map(|c| c.name.clone()).collect::<Vec<_>>() {
+                let wall = crate::FibreWall::new(&archetype, &configuration).unwrap();
+                let mut s = wall.structure().clone();
+                let n = s.n_dof;
+                // a deflected state: 1 % roof drift shape plus some vertical and rotational motion
+                let u: Vec<f64> = (0..n).map(|i| s.u[i] + 1e-3 * ((i as f64) * 0.37).sin()).collect();
+                let mut f = vec![0.0; n];
+                s.evaluate(&u, &mut f, None);
+                for rayleigh in [true, false] {
+                    let mut w = Workspace::new(&s, 0);
+                    w.build_damping_pattern(&s);
+                    w.rayleigh_active = rayleigh;
+                    w.snapshot_damping(&s);
+                    w.rebuild_damping(&s);
+                    for (i, v) in w.vt.iter_mut().enumerate() {
+                        *v = ((i as f64) * 1.3).cos() * 0.2;
+                    }
+                    w.damping_force(&s);
+                    let mut c = DMatrix::zeros(n, n);
+                    s.damping_matrix(rayleigh, &mut c);
+                    let expected = &c * nalgebra::DVector::from_column_slice(&w.vt);
+                    let scale = expected.amax();
+                    assert!(scale > 0.0);
+                    for i in 0..n {
+                        assert!((w.cv[i] - expected[i]).abs() <= 1e-12 * scale, "{storeys} storeys {configuration} rayleigh {rayleigh}: dof {i}: {} vs {}", w.cv[i], expected[i]);
+                    }
+                }
+            }
+        }
     }
 }
