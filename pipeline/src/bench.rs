@@ -167,14 +167,14 @@ pub fn bench_fibre_walls(repeats: usize, reference: bool) -> anyhow::Result<Stri
     let reference_settings = fibre_reference()?;
     let mut text = String::new();
     writeln!(text, "fibre walls on {} records: {}", records.len(), records.iter().map(|r| r.0.as_str()).collect::<Vec<_>>().join(", "))?;
-    writeln!(text, "time = median over records of the fastest of {} runs; steps/iterations/factorisations/rejections = sums over records;", repeats.max(1))?;
+    writeln!(text, "time = median over records of the fastest of {} runs; steps/iterations/solves/factorisations/rejections = sums over records;", repeats.max(1))?;
     if reference {
         writeln!(text, "errors = |EDP/EDP_ref - 1| in %, median / max over records, against dt = 1e-4 s, ftol 1e-6 kN, dtol 1e-10 m")?;
     }
     writeln!(
         text,
-        "{:<8} {:<9} {:<22} {:>9} {:>8} {:>8} {:>6} {:>6}  {:>13} {:>13} {:>13} {:>13}",
-        "wall", "config", "method", "ms/run", "steps", "iters", "facts", "rejs", "IDR %", "roof %", "rot %", "PFA %"
+        "{:<8} {:<9} {:<22} {:>9} {:>8} {:>8} {:>8} {:>6} {:>6}  {:>13} {:>13} {:>13} {:>13}",
+        "wall", "config", "method", "ms/run", "steps", "iters", "solves", "facts", "rejs", "IDR %", "roof %", "rot %", "PFA %"
     )?;
     let mut all_times: Vec<Vec<f64>> = vec![Vec::new(); methods.len()];
     let mut all_errors: Vec<[Vec<f64>; 4]> = (0..methods.len()).map(|_| Default::default()).collect();
@@ -208,6 +208,7 @@ pub fn bench_fibre_walls(repeats: usize, reference: bool) -> anyhow::Result<Stri
                     stats.steps += out.stats.steps;
                     stats.newton_iterations += out.stats.newton_iterations;
                     stats.factorizations += out.stats.factorizations;
+                    stats.bounded_convergences += out.stats.bounded_convergences;
                     stats.error_rejections += out.stats.error_rejections + out.stats.event_rejections;
                     if let Some(reference) = reference {
                         for (k, (x, x_ref)) in fibre_edps(&out).iter().zip(reference).enumerate() {
@@ -229,13 +230,14 @@ pub fn bench_fibre_walls(repeats: usize, reference: bool) -> anyhow::Result<Stri
                 }
                 writeln!(
                     text,
-                    "{:<8} {:<9} {:<22} {:>9.1} {:>8} {:>8} {:>6} {:>6}  {:>13} {:>13} {:>13} {:>13}{}",
+                    "{:<8} {:<9} {:<22} {:>9.1} {:>8} {:>8} {:>8} {:>6} {:>6}  {:>13} {:>13} {:>13} {:>13}{}",
                     archetype.name(),
                     configuration,
                     name,
                     1e3 * median(&mut times),
                     stats.steps,
                     stats.newton_iterations,
+                    stats.newton_iterations - stats.bounded_convergences,
                     stats.factorizations,
                     stats.error_rejections,
                     cells[0],

@@ -10,7 +10,10 @@
 //! two accepted steps on DOFs with mass, linear extrapolation of the last two displacements on
 //! massless DOFs. The factorised `K_eff` is reused across iterations and steps (a modified
 //! Newton) while convergence stays fast (residual ratio below 1/8) and every material branch
-//! (fibre contact, yield, slack tendon, fuse) is the one it was factorised with; one cached
+//! (yield, slack tendon, fuse) is the one it was factorised with — a change of the rocking
+//! section's fibres (contact, gap, crushing) is applied to the cached factors as an exact
+//! rank-2 update instead (Woodbury, see `SectionUpdate`; counted in
+//! [`SolverStatistics::section_updates`]); one cached
 //! factorisation per clutch state (and per step level with [`AdaptiveStepping`]), all dropped
 //! at a damping switch, refactorised after a step-size change; otherwise it is reassembled at the
 //! current state. Converged at an iterate when `‖R‖∞ ≤ force_tolerance` and either the last
@@ -260,6 +263,10 @@ pub struct SolverStatistics {
     /// they would produce was below the displacement tolerance (see [`integrate`]).
     #[serde(default)]
     pub bounded_convergences: usize,
+    /// Newton solves with the rocking section's current tangent applied to the cached
+    /// factorisation as a rank-2 update instead of a refactorisation (see [`integrate`]).
+    #[serde(default)]
+    pub section_updates: usize,
     /// Smallest step taken (s).
     #[serde(default)]
     pub min_step: f64,
@@ -341,13 +348,144 @@ struct Workspace {
     lu: Vec<DenseLu>,
     factor_valid: Vec<bool>,
     factor_dt: Vec<f64>,
+    /// Per cache: the region signature of every element but the rocking section, and of the
+    /// section, when it was factorised.
     factor_sig: Vec<u64>,
+    factor_section_sig: Vec<u64>,
+    /// The rocking section's rank-2 tangent update (see [`SectionUpdate`]), if the structure has
+    /// exactly one fibre section.
+    section: Option<SectionUpdate>,
     slot: usize,
     level: usize,
     /// DOFs of the adaptive local error estimate: horizontal with mass (the EDPs' DOFs).
     horizontal: Vec<bool>,
     rayleigh_active: bool,
     constrained: Vec<usize>,
+}
+
+/// The rocking section's tangent as a rank-2 update of a factorised `K_eff` (Woodbury).
+///
+/// The fibre section's tangent is `Σ k_i b_i b_iᵀ` with `b_i = d₁ + y_i d₂` on
+/// `(v_f, θ_f, v_b, θ_b)`, `d₁ = (−1, 0, 1, 0)`, `d₂ = (0, −1, 0, 1)`: always `V S Vᵀ` with
+/// the fixed `V = [d₁ d₂]` (scattered to the global DOFs) and `S = [[Σk, Σky], [Σky, Σky²]]`.
+/// A fibre changing branch (contact, gap, crushing) changes only `S`, so
+/// `K_new = K_f + V ΔS Vᵀ` (every other element's tangent as factorised) and
+/// `K_new⁻¹ r = y − W ΔS (I + G ΔS)⁻¹ Vᵀ y` with `y = K_f⁻¹ r`, `W = K_f⁻¹ V`, `G = Vᵀ W`
+/// (Sherman–Morrison–Woodbury, valid for singular `ΔS`; Golub & Van Loan, *Matrix
+/// Computations*, 4th ed., §2.1.4): the Newton solve with the section's current tangent
+/// costs one solve with the cached factors plus O(n), instead of a refactorisation.
+struct SectionUpdate {
+    /// Global DOFs of (v_f, θ_f, v_b, θ_b).
+    dofs: [Option<usize>; 4],
+    n: usize,
+    /// Per cache: `W = K_f⁻¹ V` (two columns of `n`), `G = Vᵀ W` (row-major 2×2) and the
+    /// section's `S` (Σk, Σky, Σky²) when factorised.
+    w: Vec<f64>,
+    g: Vec<[f64; 4]>,
+    s: Vec<[f64; 3]>,
+    /// Per cache: `‖W‖∞`.
+    w_norm: Vec<f64>,
+}
+
+impl SectionUpdate {
+    fn new(dofs: [Option<usize>; 4], n: usize, caches: usize) -> Self {
+        Self { dofs, n, w: vec![0.0; 2 * n * caches], g: vec![[0.0; 4]; caches], s: vec![[0.0; 3]; caches], w_norm: vec![0.0; caches] }
+    }
+
+    /// `Vᵀ x`: (x_vb − x_vf, x_θb − x_θf).
+    fn project(&self, x: &[f64]) -> [f64; 2] {
+        project(&self.dofs, x)
+    }
+
+    /// The section's `S` now (from its trial tangent).
+    fn stiffness(section: &crate::fibre_section::FibreSection) -> [f64; 3] {
+        let k = section.tangent();
+        [k[0][0], k[0][1], k[1][1]]
+    }
+
+    /// After a factorisation of cache `c`: `W`, `G` and `S` of that factorisation.
+    fn factorised(&mut self, c: usize, lu: &mut DenseLu, section: &crate::fibre_section::FibreSection) {
+        let n = self.n;
+        let w = &mut self.w[2 * n * c..2 * n * (c + 1)];
+        w.fill(0.0);
+        for (col, (minus, plus)) in [(0usize, 2usize), (1, 3)].into_iter().enumerate() {
+            let wc = &mut w[col * n..(col + 1) * n];
+            if let Some(i) = self.dofs[minus] {
+                wc[i] -= 1.0;
+            }
+            if let Some(i) = self.dofs[plus] {
+                wc[i] += 1.0;
+            }
+            lu.solve(wc);
+        }
+        let (w0, w1) = w.split_at(n);
+        let (g0, g1) = (project(&self.dofs, w0), project(&self.dofs, w1));
+        self.g[c] = [g0[0], g1[0], g0[1], g1[1]];
+        self.w_norm[c] = w0.iter().zip(w1).fold(0.0f64, |m, (a, b)| m.max(a.abs() + b.abs()));
+        self.s[c] = Self::stiffness(section);
+    }
+
+    /// The update for the section's current `S` against cache `c`: `ΔS (I + G ΔS)⁻¹`
+    /// (row-major 2×2), or `None` if `I + G ΔS` is numerically singular.
+    fn prepare(&self, c: usize, section: &crate::fibre_section::FibreSection) -> Option<[f64; 4]> {
+        let now = Self::stiffness(section);
+        let f = self.s[c];
+        let d = [now[0] - f[0], now[1] - f[1], now[2] - f[2]];
+        let g = self.g[c];
+        // M = I + G·ΔS (ΔS symmetric [[d0, d1], [d1, d2]])
+        let m = [1.0 + g[0] * d[0] + g[1] * d[1], g[0] * d[1] + g[1] * d[2], g[2] * d[0] + g[3] * d[1], 1.0 + g[2] * d[1] + g[3] * d[2]];
+        let det = m[0] * m[3] - m[1] * m[2];
+        let scale = m.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        if !(det.is_finite() && det.abs() > 1e-12 * scale * scale) {
+            return None;
+        }
+        let inv = [m[3] / det, -m[1] / det, -m[2] / det, m[0] / det];
+        Some([d[0] * inv[0] + d[1] * inv[2], d[0] * inv[1] + d[1] * inv[3], d[1] * inv[0] + d[2] * inv[2], d[1] * inv[1] + d[2] * inv[3]])
+    }
+
+    /// A factor `a` with `‖K_new⁻¹‖∞ ≤ a·‖K_f⁻¹‖∞` for the update `p` of cache `c`:
+    /// `K_new⁻¹ r = y − W p Vᵀ y` with `‖Vᵀ y‖∞ ≤ 2‖y‖∞`, so `a = 1 + 2‖W‖∞‖p‖∞`.
+    fn amplification(&self, c: usize, p: &[f64; 4]) -> f64 {
+        let p_norm = (p[0].abs() + p[1].abs()).max(p[2].abs() + p[3].abs());
+        1.0 + 2.0 * self.w_norm[c] * p_norm
+    }
+
+    /// `y ← K_new⁻¹ r` from `y = K_f⁻¹ r` with the update `p` of cache `c`.
+    fn apply(&self, c: usize, p: &[f64; 4], y: &mut [f64]) {
+        let n = self.n;
+        let z = self.project(y);
+        let u = [p[0] * z[0] + p[1] * z[1], p[2] * z[0] + p[3] * z[1]];
+        let w = &self.w[2 * n * c..2 * n * (c + 1)];
+        let (w0, w1) = w.split_at(n);
+        for ((yi, a), b) in y[..n].iter_mut().zip(w0).zip(w1) {
+            *yi -= a * u[0] + b * u[1];
+        }
+    }
+}
+
+/// `Vᵀ x` of a section on `dofs` = (v_f, θ_f, v_b, θ_b): (x_vb − x_vf, x_θb − x_θf).
+fn project(dofs: &[Option<usize>; 4], x: &[f64]) -> [f64; 2] {
+    let at = |k: usize| dofs[k].map(|i| x[i]).unwrap_or(0.0);
+    [at(2) - at(0), at(3) - at(1)]
+}
+
+/// Region signature of every element but the fibre sections (as [`Structure::region_signature`]).
+fn signature_without_sections(s: &Structure) -> u64 {
+    let mut h: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut mix = |x: u64| h = (h ^ x).wrapping_mul(0x100_0000_01b3);
+    for sp in &s.springs {
+        mix(sp.material().trial().2 as u64);
+    }
+    for t in &s.tendons {
+        mix(t.material().trial().2 as u64);
+    }
+    for ine in &s.inerters {
+        mix(ine.engaged as u64);
+        if let Some((_, fuse)) = &ine.fuse {
+            mix(fuse.material().trial().2 as u64);
+        }
+    }
+    h
 }
 
 impl Workspace {
@@ -389,6 +527,8 @@ impl Workspace {
             factor_valid: vec![false; caches],
             factor_dt: vec![0.0; caches],
             factor_sig: vec![0; caches],
+            factor_section_sig: vec![0; caches],
+            section: (s.sections.len() == 1).then(|| SectionUpdate::new(s.sections[0].dofs, n, caches)),
             slot: 1,
             level: 0,
             horizontal: s.horizontal.clone(),
@@ -622,7 +762,7 @@ impl Workspace {
         }
     }
 
-    fn factorise(&mut self, s: &Structure, sig: u64, dt: f64, stats: &mut SolverStatistics) -> Result<(), String> {
+    fn factorise(&mut self, s: &Structure, sig: (u64, u64), dt: f64, stats: &mut SolverStatistics) -> Result<(), String> {
         let n = self.n;
         let (c1, c2) = (4.0 / (dt * dt), 2.0 / dt);
         if self.damping_stale {
@@ -649,7 +789,10 @@ impl Workspace {
         let k = self.cache();
         self.lu[k].factor(&self.keff).map_err(|(row, pivot)| format!("singular effective stiffness at row {row} (pivot {pivot:e})"))?;
         self.factor_valid[k] = true;
-        self.factor_sig[k] = sig;
+        (self.factor_sig[k], self.factor_section_sig[k]) = sig;
+        if let Some(section) = self.section.as_mut() {
+            section.factorised(k, &mut self.lu[k], &s.sections[0]);
+        }
         self.factor_dt[k] = dt;
         Ok(())
     }
@@ -705,28 +848,47 @@ impl Workspace {
             backtracks = 0;
             // Reuse the factorised tangent while it keeps converging fast (ratio < 1/8).
             // ... and refactorise as soon as a material branch differs from the factorised one
-            // (contact, yield, slack): the stale tangent would converge slowly there.
-            let sig = s.region_signature();
+            // (yield, slack, fuse, clutch): the stale tangent would converge slowly there. A
+            // change of the rocking section's fibres (contact, gap, crushing) is applied to the
+            // cached factors as a rank-2 update instead ([`SectionUpdate`]).
+            let (sig, section_sig) = match &self.section {
+                Some(_) => (signature_without_sections(s), s.sections[0].region_signature()),
+                None => (s.region_signature(), 0),
+            };
+            let section_changed = section_sig != self.factor_section_sig[c];
             let slow = (it > 0 && norm > 0.125 * prev_norm) || sig != self.factor_sig[c];
             // Converged without the solve when the correction it would produce is bounded below
             // the tolerance: ‖Δu‖∞ ≤ ‖K_eff⁻¹‖∞·‖R‖∞ with the factorisation's bound on
             // ‖K_eff⁻¹‖∞ (the same factorisation the solve would use: not stale, not slow). The
             // accepted state is the one the solve-and-check below would accept, except when the
             // correction is within round-off of the tolerance.
-            if !stale && !slow && norm <= settings.force_tolerance && self.lu[c].inverse_norm_bound() * norm <= settings.displacement_tolerance * (1.0 - 1e-9) {
+            let update = match &self.section {
+                Some(u) if section_changed && !stale && !slow => u.prepare(c, &s.sections[0]),
+                _ => None,
+            };
+            let refactorise = stale || slow || (section_changed && update.is_none());
+            let amplification = match (&self.section, &update) {
+                (Some(u), Some(p)) => u.amplification(c, p),
+                _ => 1.0,
+            };
+            if !refactorise && norm <= settings.force_tolerance && amplification * self.lu[c].inverse_norm_bound() * norm <= settings.displacement_tolerance * (1.0 - 1e-9) {
                 stats.bounded_convergences += 1;
                 return Ok(());
             }
             if stale {
-                self.factorise(s, sig, dt, stats)?;
-            } else if slow {
+                self.factorise(s, (sig, section_sig), dt, stats)?;
+            } else if refactorise {
                 // the elements hold the trial state of this iterate: assemble their tangent (the
                 // residual and its norm are those just computed)
                 s.assemble_tangent(&mut self.kt);
-                self.factorise(s, sig, dt, stats)?;
+                self.factorise(s, (sig, section_sig), dt, stats)?;
             }
             self.du.copy_from_slice(&self.r);
             self.lu[c].solve(&mut self.du);
+            if let (Some(u), Some(p)) = (&self.section, &update) {
+                u.apply(c, p, &mut self.du);
+                stats.section_updates += 1;
+            }
             du_norm = 0.0;
             for i in 0..n {
                 du_norm = du_norm.max(self.du[i].abs());
@@ -1142,6 +1304,74 @@ pub fn run_transient(wall: &FibreWall, ground_acceleration_m_s2: &[f64], record_
 mod tests {
     use super::*;
     use crate::archetype::WallArchetype;
+
+    /// The rank-2 section update of a factorised `K_eff` solves the system with the section's
+    /// new tangent: against `K_f + V ΔS Vᵀ` assembled densely and solved by nalgebra's LU (an
+    /// independent factorisation), after the base rotates far enough to open a gap under part
+    /// of the section and to crush the other edge, on every thesis wall and configuration;
+    /// tolerance 1e-9 of the largest solution entry. The amplification factor makes
+    /// `amplification·inverse_norm_bound` an upper bound of `‖(K_f + V ΔS Vᵀ)⁻¹‖∞` (checked
+    /// against the norm of nalgebra's inverse, 1e-9 relative round-off allowance).
+    #[test]
+    fn section_update_solves_with_the_new_section_tangent() {
+        for storeys in [3, 6, 9] {
+            let archetype = WallArchetype::thesis(storeys).unwrap();
+            for configuration in archetype.configurations().iter().map(|c| c.name.clone()).collect::<Vec<_>>() {
+                let wall = crate::FibreWall::new(&archetype, &configuration).unwrap();
+                let mut s = wall.structure().clone();
+                let n = s.n_dof;
+                let mut w = Workspace::new(&s, 0);
+                w.build_damping_pattern(&s);
+                w.refresh_constraints(&s);
+                w.snapshot_damping(&s);
+                w.rebuild_damping(&s);
+                let u0 = s.u.clone();
+                let mut f = vec![0.0; n];
+                s.evaluate(&u0, &mut f, Some(&mut w.kt));
+                let mut stats = SolverStatistics::default();
+                w.factorise(&s, (0, 0), 1e-3, &mut stats).unwrap();
+                let c = w.cache();
+                let keff = w.keff.clone();
+                let before = SectionUpdate::stiffness(&s.sections[0]);
+                for rotation in [2e-4, 3e-3, -1e-2] {
+                    let mut u = u0.clone();
+                    u[wall.dofs().base[2].unwrap()] += rotation;
+                    s.evaluate(&u, &mut f, None);
+                    let after = SectionUpdate::stiffness(&s.sections[0]);
+                    assert_ne!(before, after, "{storeys} {configuration} {rotation}: the section tangent must change");
+                    let update = w.section.as_ref().unwrap();
+                    let p = update.prepare(c, &s.sections[0]).unwrap();
+                    let r: Vec<f64> = (0..n).map(|i| ((i as f64) * 0.7).sin() * 10.0).collect();
+                    let mut du = r.clone();
+                    w.lu[c].solve(&mut du);
+                    update.apply(c, &p, &mut du);
+                    // reference: K_f + V ΔS Vᵀ with V = [d1 d2] on (v_f, θ_f, v_b, θ_b)
+                    let d = [after[0] - before[0], after[1] - before[1], after[2] - before[2]];
+                    let dofs = s.sections[0].dofs;
+                    let mut v = DMatrix::<f64>::zeros(n, 2);
+                    for (col, (minus, plus)) in [(0usize, 2usize), (1, 3)].into_iter().enumerate() {
+                        if let Some(i) = dofs[minus] {
+                            v[(i, col)] -= 1.0;
+                        }
+                        if let Some(i) = dofs[plus] {
+                            v[(i, col)] += 1.0;
+                        }
+                    }
+                    let ds = DMatrix::from_row_slice(2, 2, &[d[0], d[1], d[1], d[2]]);
+                    let knew: DMatrix<f64> = &keff + &v * &ds * v.transpose();
+                    let expected = knew.clone().lu().solve(&nalgebra::DVector::from_column_slice(&r)).unwrap();
+                    let scale = expected.amax();
+                    for i in 0..n {
+                        assert!((du[i] - expected[i]).abs() <= 1e-9 * scale, "{storeys} {configuration} {rotation}: dof {i}: {} vs {}", du[i], expected[i]);
+                    }
+                    let inverse = knew.lu().try_inverse().unwrap();
+                    let norm = (0..n).map(|i| inverse.row(i).iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max);
+                    let bound = update.amplification(c, &p) * w.lu[c].inverse_norm_bound();
+                    assert!(bound >= norm * (1.0 - 1e-9), "{storeys} {configuration} {rotation}: bound {bound:e} < norm {norm:e}");
+                }
+            }
+        }
+    }
 
     /// The residual's element-by-element damping force equals the assembled damping matrix
     /// ([`Structure::damping_matrix`], an independent dense assembly) times the velocities, with
