@@ -74,11 +74,15 @@
 //! 1959, unconditionally stable and energy-conserving for linear systems), Newton iterations on
 //! `R = P − M a − C v − F_int` with `K_eff = K_t + 2C/Δt + 4M/Δt²`; the factorised `K_eff` is
 //! reused while convergence is fast (a modified Newton, refactorised at the current state as soon
-//! as the residual ratio exceeds 1/8 or a material branch — fibre contact, yield, slack tendon,
-//! fuse — differs from the factorised one, after a damping switch or a step-size change; one
-//! cached factorisation per clutch state; plain full Newton is an option,
-//! [`TransientSettings::with_full_newton`]); converged when `‖R‖∞ ≤ 1e-2 kN` and the last or the
-//! next correction is `≤ 1e-8 m` (defaults);
+//! as the residual ratio exceeds 1/8 or a material branch — yield, slack tendon, fuse — differs
+//! from the factorised one, after a damping switch or a step-size change; a change of the rocking
+//! fibres' branches — contact, gap, crushing — only changes the section's rank-2 tangent
+//! `V S Vᵀ` and is applied to the cached factors by the Sherman–Morrison–Woodbury formula
+//! instead of a refactorisation; one cached factorisation per clutch state; plain full Newton is
+//! an option, [`TransientSettings::with_full_newton`]); converged when `‖R‖∞ ≤ 1e-2 kN` and the
+//! last or the next correction is `≤ 1e-8 m` (defaults; the next one is bounded without the solve
+//! when `‖K_eff⁻¹‖∞·‖R‖∞`, with a rigorous bound on the inverse's norm from the LU factors, is
+//! already below the tolerance);
 //! fallbacks: backtracking line search, then halving the step; a step that still fails ends the
 //! run with [`TransientStatus::Failed`] `{step, time, reason}` and the response so far (never an
 //! `Err`). The predictor is Newmark's update with the end acceleration extrapolated from the last
@@ -98,7 +102,8 @@
 //! Rayleigh, ξ = 2 % at lateral modes 1 and 3 of the bare full-contact model (soil + fibres)
 //! linearised after gravity + PT: `α = 2ξω₁ω₃/(ω₁+ω₃)`, `β = 2ξ/(ω₁+ω₃)`; `α·M` on the floor
 //! masses (horizontal and vertical), `β·K` on the wall beam-columns only, with `K` their
-//! tangent at the last converged state (rebuilt every step). Switched off while either extreme
+//! tangent at the last converged state (the damping force is summed element by element from the
+//! converged beams; the matrix is assembled when `K_eff` is factorised). Switched off while either extreme
 //! fibre is decompressed (uplift), back on at full contact; the soil dashpots always act.
 //!
 //! ## Modelling assumptions (spec items 0–7)
