@@ -83,6 +83,24 @@ impl EppMaterial {
         self.trial_state = self.evaluate(strain);
     }
 
+    /// [`Self::set_trial_strain`] for a [`EppKind::CompressionGap`] material (the base fibres),
+    /// without the dispatch on the kind; returns the trial stress.
+    #[inline]
+    pub(crate) fn set_trial_strain_compression_gap(&mut self, strain: f64) -> (f64, EppRegion) {
+        debug_assert_eq!(self.kind, EppKind::CompressionGap);
+        self.trial_strain = strain;
+        let d = strain - self.committed_offset;
+        let state = if d > 0.0 {
+            (0.0, 0.0, EppRegion::Free)
+        } else if d >= -self.yield_strain {
+            (self.modulus * d, self.modulus, EppRegion::Elastic)
+        } else {
+            (-self.yield_stress, 0.0, EppRegion::YieldCompression)
+        };
+        self.trial_state = state;
+        (state.0, state.2)
+    }
+
     /// (stress, tangent, region) at `strain` given the committed offset.
     #[inline]
     pub fn evaluate(&self, strain: f64) -> (f64, f64, EppRegion) {
@@ -135,8 +153,37 @@ impl EppMaterial {
         0.5 * s * s / self.modulus
     }
 
-    /// Commit the trial state (update the plastic offset).
+    /// Commit the trial state (update the plastic offset). A trial state on the elastic branch
+    /// leaves the offset where it is (the cached trial region is that of the trial strain and
+    /// the committed offset), so it commits without any work.
+    #[inline]
     pub fn commit(&mut self) {
+        if self.trial_state.2 == EppRegion::Elastic {
+            return;
+        }
+        self.commit_inelastic();
+    }
+    /// [`Self::commit`] for a [`EppKind::CompressionGap`] material (the base fibres); returns
+    /// whether the plastic offset moved (and the trial state was re-evaluated). An open gap
+    /// with the offset at the gap (`o = 0`, trial strain `> 0`) keeps its offset, `min(ε, 0) = 0`.
+    #[inline]
+    pub(crate) fn commit_compression_gap(&mut self) -> bool {
+        debug_assert_eq!(self.kind, EppKind::CompressionGap);
+        match self.trial_state.2 {
+            EppRegion::Elastic => false,
+            EppRegion::Free if self.committed_offset == 0.0 => {
+                self.committed_offset = 0.0;
+                false
+            }
+            _ => {
+                let o = self.committed_offset;
+                self.commit_inelastic();
+                self.committed_offset != o
+            }
+        }
+    }
+    /// [`Self::commit`] of a trial state off the elastic branch.
+    fn commit_inelastic(&mut self) {
         let e = self.trial_strain;
         let ey = self.yield_strain;
         let o = self.committed_offset;

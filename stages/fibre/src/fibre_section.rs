@@ -59,8 +59,8 @@ impl FibreSection {
         let (mut n, mut m) = (0.0, 0.0);
         let mut h = SIGNATURE_SEED;
         for ((f, y), a) in self.fibres.iter_mut().zip(&self.positions).zip(&self.areas) {
-            f.set_trial_strain(dv + dt * y);
-            let (stress, _, region) = f.trial();
+            // every fibre is a compression-only gap (`Self::new`)
+            let (stress, region) = f.set_trial_strain_compression_gap(dv + dt * y);
             let force = a * stress;
             n += force;
             m += force * y;
@@ -123,12 +123,16 @@ impl FibreSection {
         h
     }
     /// Commit all fibres (a moved plastic offset re-evaluates a fibre's trial state, so the
-    /// cached section forces are dropped).
+    /// cached section forces are then dropped; they stay valid when no offset moved).
     pub fn commit(&mut self) {
+        let mut moved = false;
         for f in &mut self.fibres {
-            f.commit();
+            // every fibre is a compression-only gap (`Self::new`)
+            moved |= f.commit_compression_gap();
         }
-        self.cache = None;
+        if moved {
+            self.cache = None;
+        }
     }
     /// Whether any fibre has ever yielded (crushed).
     pub fn crushed(&self) -> bool {

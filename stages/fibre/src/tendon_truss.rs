@@ -74,11 +74,13 @@ impl TendonTruss {
     pub fn set_trial(&mut self, u: &[f64; 4]) {
         let dx = self.dx0 + u[2] - u[0];
         let dy = self.dy0 + u[3] - u[1];
-        let ln = dx.hypot(dy);
-        self.c = dx / ln;
-        self.s = dy / ln;
+        let l2 = dx * dx + dy * dy;
+        let ln = l2.sqrt();
+        let inv = 1.0 / ln;
+        self.c = dx * inv;
+        self.s = dy * inv;
         self.ln = ln;
-        let strain = (ln * ln - self.l0 * self.l0) / ((ln + self.l0) * self.l0) + self.initial_strain;
+        let strain = (l2 - self.l0 * self.l0) / ((ln + self.l0) * self.l0) + self.initial_strain;
         self.material.set_trial_strain(strain);
     }
     /// Trial force N (kN, tension positive).

@@ -67,24 +67,52 @@ impl TimoshenkoBeam {
         self.l0
     }
     /// Set the trial global displacements.
+    ///
+    /// The chord length is `√(dx² + dy²)` (no overflow at element magnitudes) and the chord
+    /// rotation `β − β_0 = atan2(c_0 s − s_0 c, c_0 c + s_0 s)` is evaluated by
+    /// [`Self::small_angle_atan2`] (a series for the small rotations of a wall storey, the
+    /// library `atan2` otherwise).
     #[inline]
     pub fn set_trial(&mut self, u: &[f64; 6]) {
         let dx = self.dx0 + u[3] - u[0];
         let dy = self.dy0 + u[4] - u[1];
-        let ln = dx.hypot(dy);
-        let (c, s) = (dx / ln, dy / ln);
+        let l2 = dx * dx + dy * dy;
+        let ln = l2.sqrt();
+        let inv = 1.0 / ln;
+        let (c, s) = (dx * inv, dy * inv);
         let (c0, s0) = (self.c0, self.s0);
-        let rot = (c0 * s - s0 * c).atan2(c0 * c + s0 * s);
-        let ul = (ln * ln - self.l0 * self.l0) / (ln + self.l0);
+        let rot = Self::small_angle_atan2(c0 * s - s0 * c, c0 * c + s0 * s);
+        let ul = (l2 - self.l0 * self.l0) / (ln + self.l0);
         let t1 = u[2] - rot;
         let t2 = u[5] - rot;
         self.c = c;
         self.s = s;
         self.ln = ln;
-        self.s_over_ln = s / ln;
-        self.c_over_ln = c / ln;
+        self.s_over_ln = s * inv;
+        self.c_over_ln = c * inv;
         self.basic_deformation = [ul, t1, t2];
         self.basic_force = [self.axial * ul, self.k11 * t1 + self.k12 * t2, self.k12 * t1 + self.k11 * t2];
+    }
+    /// `atan2(y, x)` to within 2 ulp of [`f64::atan2`]: for `x > 0` and `|y| ≤ x/10` (the chord
+    /// rotations of a storey beam) by the odd Taylor series of `atan(t)`, `t = y/x`, through
+    /// `t¹⁵` (truncation `< t¹⁷/17`, relative `< 10⁻¹⁶/17`), otherwise (and for NaN) by
+    /// [`f64::atan2`]. A zero result is `+0` whatever the sign of `y`.
+    #[inline]
+    pub fn small_angle_atan2(y: f64, x: f64) -> f64 {
+        if x > 0.0 && y.abs() <= 0.1 * x {
+            let t = y / x;
+            let t2 = t * t;
+            let mut p = -1.0 / 15.0;
+            p = p * t2 + 1.0 / 13.0;
+            p = p * t2 - 1.0 / 11.0;
+            p = p * t2 + 1.0 / 9.0;
+            p = p * t2 - 1.0 / 7.0;
+            p = p * t2 + 1.0 / 5.0;
+            p = p * t2 - 1.0 / 3.0;
+            t + t * (t2 * p)
+        } else {
+            y.atan2(x)
+        }
     }
     /// Basic forces (N, M1, M2) of the trial state (N > 0 in tension, end moments counter-clockwise
     /// positive on the element).
@@ -117,33 +145,13 @@ impl TimoshenkoBeam {
         f[5] += m2;
         f
     }
-    /// `K_t·x`: the global tangent of the trial state times `x`, without forming `K_t`
-    /// (`K_t x = b_N·(EA/L_0·b_N·x + μ z·x) + z·(N L_n z·x + μ b_N·x − q_1 − q_2) + q_1 e₃ + q_2 e₆`,
-    /// `μ = (M1+M2)/L_n`, `q = D_b·(x₃ − z·x, x₆ − z·x)`).
-    #[inline]
-    pub fn tangent_product(&self, x: &[f64; 6]) -> [f64; 6] {
-        let (bn, z) = self.vectors();
-        let [n, m1, m2] = self.basic_force;
-        let msum = (m1 + m2) / self.ln;
-        let mut pn = 0.0;
-        let mut pz = 0.0;
-        for k in 0..6 {
-            pn += bn[k] * x[k];
-            pz += z[k] * x[k];
-        }
-        let (p1, p2) = (x[2] - pz, x[5] - pz);
-        let (q1, q2) = (self.k11 * p1 + self.k12 * p2, self.k12 * p1 + self.k11 * p2);
-        let a = self.axial * pn + msum * pz;
-        let b = n * self.ln * pz + msum * pn - q1 - q2;
-        let mut out = [0.0; 6];
-        for k in 0..6 {
-            out[k] = bn[k] * a + z[k] * b;
-        }
-        out[2] += q1;
-        out[5] += q2;
-        out
-    }
     /// Global tangent of the trial state.
+    ///
+    /// Every entry is the sum `EA/L_0·b_N,i b_N,j + k_11(b1_i b1_j + b2_i b2_j) + k_12(b1_i b2_j +
+    /// b2_i b1_j) + N L_n z_i z_j + (M1+M2)/L_n·(b_N,i z_j + z_i b_N,j)` (`b1 = e₃ − z`,
+    /// `b2 = e₆ − z`), evaluated only for the DOFs (u1, v1, θ1, θ2): the entries on (u2, v2)
+    /// follow exactly by negation (`b_N`, `z`, `b1`, `b2` change sign from end 1 to end 2 on the
+    /// translations, and rounding is symmetric).
     #[inline]
     pub fn tangent(&self) -> [[f64; 6]; 6] {
         let (bn, z) = self.vectors();
@@ -158,16 +166,53 @@ impl TimoshenkoBeam {
         b2[5] += 1.0;
         let ln = self.ln;
         let msum = (m1 + m2) / ln;
+        let entry = |i: usize, j: usize| {
+            self.axial * bn[i] * bn[j]
+                + self.k11 * (b1[i] * b1[j] + b2[i] * b2[j])
+                + self.k12 * (b1[i] * b2[j] + b2[i] * b1[j])
+                + n * ln * z[i] * z[j]
+                + msum * (bn[i] * z[j] + z[i] * bn[j])
+        };
+        // independent DOFs (u1, v1, θ1, θ2) and, per global DOF, (independent index, sign)
+        const IND: [usize; 4] = [0, 1, 2, 5];
+        const MAP: [(usize, f64); 6] = [(0, 1.0), (1, 1.0), (2, 1.0), (0, -1.0), (1, -1.0), (3, 1.0)];
+        let mut r = [[0.0; 4]; 4];
+        for (a, &i) in IND.iter().enumerate() {
+            for (b, &j) in IND.iter().enumerate() {
+                r[a][b] = entry(i, j);
+            }
+        }
         let mut kt = [[0.0; 6]; 6];
-        for i in 0..6 {
-            for j in 0..6 {
-                kt[i][j] = self.axial * bn[i] * bn[j]
-                    + self.k11 * (b1[i] * b1[j] + b2[i] * b2[j])
-                    + self.k12 * (b1[i] * b2[j] + b2[i] * b1[j])
-                    + n * ln * z[i] * z[j]
-                    + msum * (bn[i] * z[j] + z[i] * bn[j]);
+        for (row, &(a, sa)) in kt.iter_mut().zip(&MAP) {
+            for (x, &(b, sb)) in row.iter_mut().zip(&MAP) {
+                let v = r[a][b];
+                *x = if sa == sb { v } else { -v };
             }
         }
         kt
+    }
+    /// The product `tangent()·x` of the trial state's global tangent with `x`, without forming
+    /// the matrix (about 35 flops; e.g. for the Rayleigh damping force `β K_beam v`). From the
+    /// factored form `K = BᵀDB + (N/L_n)·w wᵀ + ((M1+M2)/L_n)(b_N zᵀ + z b_Nᵀ)`: with
+    /// `a = b_N·x`, `ζ = z·x`, the basic forces `q = D·(a, x_θ1 − ζ, x_θ2 − ζ)`, the product is
+    /// `(q_0 + m ζ)·b_N + (N L_n ζ + m a − q_1 − q_2)·z + q_1 e_θ1 + q_2 e_θ2`, `m = (M1+M2)/L_n`.
+    /// Equal to `tangent()·x` up to round-off (not bit for bit: the sums are ordered differently).
+    #[inline]
+    pub fn tangent_product(&self, x: &[f64; 6]) -> [f64; 6] {
+        let (c, s, zs, zc) = (self.c, self.s, self.s_over_ln, self.c_over_ln);
+        let [n, m1, m2] = self.basic_force;
+        let msum = (m1 + m2) / self.ln;
+        let (du, dv) = (x[3] - x[0], x[4] - x[1]);
+        let a = c * du + s * dv;
+        let zeta = zc * dv - zs * du;
+        let (b1, b2) = (x[2] - zeta, x[5] - zeta);
+        let q0 = self.axial * a;
+        let q1 = self.k11 * b1 + self.k12 * b2;
+        let q2 = self.k12 * b1 + self.k11 * b2;
+        let alpha = q0 + msum * zeta;
+        let gamma = n * self.ln * zeta + msum * a - q1 - q2;
+        let r0 = zs * gamma - c * alpha;
+        let r1 = -(s * alpha + zc * gamma);
+        [r0, r1, q1, -r0, -r1, q2]
     }
 }
