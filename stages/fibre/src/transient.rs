@@ -749,13 +749,18 @@ impl Workspace {
         for &t in &self.constrained {
             self.r[t] = 0.0;
         }
+        // ‖R‖∞, NaN if any entry is NaN or infinite (a plain comparison skips NaN, so the sum —
+        // NaN or ±∞ as soon as one entry is — flags them)
         let mut norm = 0.0f64;
-        let mut finite = true;
+        let mut sum = 0.0f64;
         for &r in &self.r[..n] {
-            finite &= r.is_finite();
-            norm = norm.max(r.abs());
+            let a = r.abs();
+            sum += a;
+            if a > norm {
+                norm = a;
+            }
         }
-        if finite {
+        if sum.is_finite() {
             norm
         } else {
             f64::NAN
@@ -807,12 +812,11 @@ impl Workspace {
         // changes) are extrapolated linearly from their last two displacements.
         let r = if self.h_prev > 0.0 { dt / self.h_prev } else { 0.0 };
         let q = 0.25 * dt * dt;
-        for i in 0..n {
-            self.ut[i] = if self.mass[i] > 0.0 {
-                self.u[i] + dt * self.v[i] + q * ((2.0 + r) * self.a[i] - r * self.a_prev[i])
-            } else {
-                self.u[i] + r * (self.u[i] - self.u_prev[i])
-            };
+        {
+            let (ut, mass, u, v, a, a_prev, u_prev) = (&mut self.ut[..n], &self.mass[..n], &self.u[..n], &self.v[..n], &self.a[..n], &self.a_prev[..n], &self.u_prev[..n]);
+            for i in 0..n {
+                ut[i] = if mass[i] > 0.0 { u[i] + dt * v[i] + q * ((2.0 + r) * a[i] - r * a_prev[i]) } else { u[i] + r * (u[i] - u_prev[i]) };
+            }
         }
         for &t in &self.constrained {
             self.ut[t] = self.u[t];
@@ -889,18 +893,15 @@ impl Workspace {
                 u.apply(c, p, &mut self.du);
                 stats.section_updates += 1;
             }
-            du_norm = 0.0;
-            for i in 0..n {
-                du_norm = du_norm.max(self.du[i].abs());
-            }
+            du_norm = self.du[..n].iter().fold(0.0f64, |m, x| if x.abs() > m { x.abs() } else { m });
             // Also converged at the current iterate if its residual is small and so is the Newton
             // correction it would still produce (the trial state, velocities and accelerations
             // stay those of the evaluated iterate): saves the confirming evaluation.
             if norm <= settings.force_tolerance && du_norm <= settings.displacement_tolerance {
                 return Ok(());
             }
-            for i in 0..n {
-                self.ut[i] += self.du[i];
+            for (ut, du) in self.ut[..n].iter_mut().zip(&self.du[..n]) {
+                *ut += du;
             }
             prev_norm = norm;
         }
