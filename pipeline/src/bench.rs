@@ -178,6 +178,8 @@ pub fn bench_fibre_walls(repeats: usize, reference: bool) -> anyhow::Result<Stri
     )?;
     let mut all_times: Vec<Vec<f64>> = vec![Vec::new(); methods.len()];
     let mut all_errors: Vec<[Vec<f64>; 4]> = (0..methods.len()).map(|_| Default::default()).collect();
+    // the same errors without the clutched walls, whose peaks are chaotic in round-off
+    let mut smooth_errors: Vec<[Vec<f64>; 4]> = (0..methods.len()).map(|_| Default::default()).collect();
     for storeys in [3, 6, 9] {
         let archetype = rockfrag_fibre::WallArchetype::thesis(storeys)?;
         for configuration in archetype.configurations().iter().map(|c| c.name.clone()).collect::<Vec<_>>() {
@@ -226,6 +228,9 @@ pub fn bench_fibre_walls(repeats: usize, reference: bool) -> anyhow::Result<Stri
                 };
                 let cells: Vec<String> = errors.iter_mut().map(cell).collect();
                 for (k, e) in errors.into_iter().enumerate() {
+                    if !configuration.contains("clutch") {
+                        smooth_errors[m][k].extend(e.iter().copied());
+                    }
                     all_errors[m][k].extend(e);
                 }
                 writeln!(
@@ -250,18 +255,29 @@ pub fn bench_fibre_walls(repeats: usize, reference: bool) -> anyhow::Result<Stri
         }
     }
     writeln!(text, "all runs (median time per run; errors median / mean / max over runs, %):")?;
+    let summary = |e: &mut [Vec<f64>; 4]| {
+        let mut cells = String::new();
+        for (k, label) in ["IDR", "roof", "rot", "PFA"].iter().enumerate() {
+            let e = &mut e[k];
+            let mean = e.iter().sum::<f64>() / e.len().max(1) as f64;
+            let max = e.iter().fold(0.0f64, |a, b| a.max(*b));
+            cells.push_str(&format!("  {label} {:.2}/{:.2}/{:.2}", median(e), mean, max));
+        }
+        cells
+    };
     for (m, (name, _)) in methods.iter().enumerate() {
         let t = median(&mut all_times[m]);
         let mut line = format!("  {name:<22} {:>9.1} ms/run  (vs OpenSeesPy, issue 14's 0.15 s = 19x: {:.0}x)", 1e3 * t, 19.0 * 0.15 / t);
         if reference {
-            for (k, label) in ["IDR", "roof", "rot", "PFA"].iter().enumerate() {
-                let e = &mut all_errors[m][k];
-                let mean = e.iter().sum::<f64>() / e.len().max(1) as f64;
-                let max = e.iter().fold(0.0f64, |a, b| a.max(*b));
-                line.push_str(&format!("  {label} {:.2}/{:.2}/{:.2}", median(e), mean, max));
-            }
+            line.push_str(&summary(&mut all_errors[m]));
         }
         writeln!(text, "{line}")?;
+    }
+    if reference {
+        writeln!(text, "bare and inerter walls only (the clutched walls' peaks are chaotic: any round-off change moves them):")?;
+        for (m, (name, _)) in methods.iter().enumerate() {
+            writeln!(text, "  {name:<22}{}", summary(&mut smooth_errors[m]))?;
+        }
     }
     Ok(text)
 }
