@@ -81,6 +81,68 @@ fn scatter_mat<const N: usize>(dofs: &[Option<usize>; N], ke: &[[f64; N]; N], k:
     }
 }
 
+/// Every element's DOF numbers with the fixed ones (`None`) mapped to a padding slot `n_dof`, for
+/// [`Structure::evaluate_padded`]: vectors of `n_dof + 1` entries whose last one is 0 in the
+/// displacements and a scratch sum in the forces, so that gathers and scatters need no branch.
+/// Built from a structure and valid while its element lists and DOF numbers stay as they were
+/// (a transient run builds one at its start; crate-internal, so nothing else can change them).
+#[derive(Debug, Clone)]
+pub(crate) struct DofIndex {
+    n_dof: usize,
+    beams: Vec<[usize; 6]>,
+    sections: Vec<[usize; 4]>,
+    springs: Vec<[usize; 4]>,
+    tendons: Vec<[usize; 4]>,
+    soils: Vec<[usize; 3]>,
+    fuses: Vec<Option<[usize; 4]>>,
+}
+
+fn padded<const N: usize>(dofs: &[Option<usize>; N], pad: usize) -> [usize; N] {
+    let mut out = [pad; N];
+    for (o, d) in out.iter_mut().zip(dofs) {
+        if let Some(i) = d {
+            *o = *i;
+        }
+    }
+    out
+}
+
+impl DofIndex {
+    /// The padded DOF numbers of every element of `s`.
+    pub(crate) fn new(s: &Structure) -> Self {
+        let n = s.n_dof;
+        Self {
+            n_dof: n,
+            beams: s.beams.iter().map(|b| padded(&b.dofs, n)).collect(),
+            sections: s.sections.iter().map(|e| padded(&e.dofs, n)).collect(),
+            springs: s.springs.iter().map(|e| padded(&e.dofs, n)).collect(),
+            tendons: s.tendons.iter().map(|e| padded(&e.dofs, n)).collect(),
+            soils: s.soils.iter().map(|e| padded(&e.dofs, n)).collect(),
+            fuses: s.inerters.iter().map(|ine| ine.fuse.as_ref().map(|(_, f)| padded(&f.dofs, n))).collect(),
+        }
+    }
+    /// The padded DOF numbers of the beam-columns.
+    pub(crate) fn beams(&self) -> &[[usize; 6]] {
+        &self.beams
+    }
+}
+
+#[inline]
+fn gather_padded<const N: usize>(index: &[usize; N], u: &[f64]) -> [f64; N] {
+    let mut out = [0.0; N];
+    for (o, &i) in out.iter_mut().zip(index) {
+        *o = u[i];
+    }
+    out
+}
+
+#[inline]
+fn scatter_padded<const N: usize>(index: &[usize; N], fe: &[f64; N], f: &mut [f64]) {
+    for (&i, v) in index.iter().zip(fe) {
+        f[i] += v;
+    }
+}
+
 /// Modal analysis results: periods (s, longest first), mode shapes over all DOFs (massless DOFs
 /// recovered from the static condensation, each normalised to unit generalised mass), and each
 /// mode's fraction of generalised mass on horizontal DOFs.
@@ -180,6 +242,44 @@ impl Structure {
                     if let Some(k) = k.as_deref_mut() {
                         scatter_mat(&fuse.dofs, &fuse.tangent(), k, 1.0);
                     }
+                }
+            }
+        }
+    }
+
+    /// [`Self::evaluate`] without the tangent, on padded vectors (`u` and `f` of `n_dof + 1`
+    /// entries, `u[n_dof] = 0`; `f[n_dof]` receives the fixed DOFs' terms and means nothing):
+    /// the same trial states and the same sums in the same order as [`Self::evaluate`], so `f`
+    /// is bitwise the same. `index` must be [`DofIndex::new`] of this structure.
+    pub(crate) fn evaluate_padded(&mut self, index: &DofIndex, u: &[f64], f: &mut [f64]) {
+        debug_assert!(index.n_dof == self.n_dof && index.beams.len() == self.beams.len() && index.fuses.len() == self.inerters.len());
+        f.iter_mut().for_each(|x| *x = 0.0);
+        for (b, i) in self.beams.iter_mut().zip(&index.beams) {
+            b.set_trial(&gather_padded(i, u));
+            scatter_padded(i, &b.resistance(), f);
+        }
+        for (e, i) in self.sections.iter_mut().zip(&index.sections) {
+            e.set_trial(&gather_padded(i, u));
+            scatter_padded(i, &e.resistance(), f);
+        }
+        for (e, i) in self.springs.iter_mut().zip(&index.springs) {
+            e.set_trial(&gather_padded(i, u));
+            scatter_padded(i, &e.resistance(), f);
+        }
+        for (e, i) in self.tendons.iter_mut().zip(&index.tendons) {
+            e.set_trial(&gather_padded(i, u));
+            scatter_padded(i, &e.resistance(), f);
+        }
+        for (e, i) in self.soils.iter_mut().zip(&index.soils) {
+            e.set_trial(&gather_padded(i, u));
+            scatter_padded(i, &e.resistance(), f);
+        }
+        for (ine, i) in self.inerters.iter_mut().zip(&index.fuses) {
+            let engaged = ine.engaged;
+            if let (Some((_, fuse)), Some(i)) = (ine.fuse.as_mut(), i) {
+                fuse.set_trial(&gather_padded(i, u));
+                if engaged {
+                    scatter_padded(i, &fuse.resistance(), f);
                 }
             }
         }

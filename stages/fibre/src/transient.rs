@@ -47,7 +47,7 @@ use crate::adaptive_stepping::AdaptiveStepping;
 use crate::dense_lu::DenseLu;
 use crate::error::FibreError;
 use crate::model::FibreWall;
-use crate::structure::Structure;
+use crate::structure::{DofIndex, Structure};
 use crate::timoshenko_beam::TimoshenkoBeam;
 
 /// Transient solver settings (validated on construction and deserialisation).
@@ -361,6 +361,9 @@ struct Workspace {
     horizontal: Vec<bool>,
     rayleigh_active: bool,
     constrained: Vec<usize>,
+    /// The elements' DOF numbers padded for [`Structure::evaluate_padded`] (`ut` and `f` have
+    /// `n + 1` entries; `ut[n]` stays 0).
+    index: DofIndex,
 }
 
 /// The rocking section's tangent as a rank-2 update of a factorised `K_eff` (Woodbury).
@@ -500,10 +503,10 @@ impl Workspace {
             u_prev: s.u.clone(),
             a_prev: vec![0.0; n],
             h_prev: 0.0,
-            ut: vec![0.0; n],
+            ut: vec![0.0; n + 1],
             vt: vec![0.0; n],
             at: vec![0.0; n],
-            f: vec![0.0; n],
+            f: vec![0.0; n + 1],
             r: vec![0.0; n],
             du: vec![0.0; n],
             mass: vec![0.0; n],
@@ -534,6 +537,7 @@ impl Workspace {
             horizontal: s.horizontal.clone(),
             rayleigh_active: true,
             constrained: Vec::with_capacity(4),
+            index: DofIndex::new(s),
         }
     }
 
@@ -693,17 +697,17 @@ impl Workspace {
             }
         }
         if beta != 0.0 {
-            for b in &self.beam_snapshot {
+            for (b, dofs) in self.beam_snapshot.iter().zip(self.index.beams()) {
                 let mut x = [0.0; 6];
-                for (x, d) in x.iter_mut().zip(&b.dofs) {
-                    if let Some(i) = d {
-                        *x = vt[*i];
+                for (x, &i) in x.iter_mut().zip(dofs) {
+                    if i < n {
+                        *x = vt[i];
                     }
                 }
                 let f = b.tangent_product(&x);
-                for (fk, d) in f.iter().zip(&b.dofs) {
-                    if let Some(i) = d {
-                        cv[*i] += beta * fk;
+                for (fk, &i) in f.iter().zip(dofs) {
+                    if i < n {
+                        cv[i] += beta * fk;
                     }
                 }
             }
@@ -732,7 +736,12 @@ impl Workspace {
     /// any entry is not finite).
     fn residual(&mut self, s: &mut Structure, dt: f64, ag: f64, tangent: bool) -> f64 {
         let n = self.n;
-        s.evaluate(&self.ut, &mut self.f, if tangent { Some(&mut self.kt) } else { None });
+        if tangent {
+            s.evaluate(&self.ut[..n], &mut self.f[..n], Some(&mut self.kt));
+        } else {
+            // padded vectors (ut[n] = 0): the same forces without branches on fixed DOFs
+            s.evaluate_padded(&self.index, &self.ut, &mut self.f);
+        }
         let (c1, c2) = (4.0 / (dt * dt), 2.0 / dt);
         let c3 = 4.0 / dt;
         for (((at, vt), (&ut, &u)), (&v, &a)) in self.at[..n].iter_mut().zip(&mut self.vt[..n]).zip(self.ut[..n].iter().zip(&self.u[..n])).zip(self.v[..n].iter().zip(&self.a[..n])) {
@@ -928,11 +937,11 @@ impl Workspace {
 
     /// Accept the trial state: commit materials, clutch, terminal reset, damping switch, C.
     fn accept(&mut self, s: &mut Structure, h: f64, terminal_reset: TerminalReset, stats: &mut SolverStatistics) {
-        s.commit(&self.ut);
+        s.commit(&self.ut[..self.n]);
         std::mem::swap(&mut self.u_prev, &mut self.u);
         std::mem::swap(&mut self.a_prev, &mut self.a);
         self.h_prev = h;
-        self.u.copy_from_slice(&self.ut);
+        self.u.copy_from_slice(&self.ut[..self.n]);
         self.v.copy_from_slice(&self.vt);
         self.a.copy_from_slice(&self.at);
         let mut changed = false;
@@ -1060,7 +1069,7 @@ pub fn integrate(
         w.a[i] = if w.mass[i] > 0.0 { -structure.ground_mass[i] * ag0 / w.mass[i] } else { 0.0 };
     }
     let u0 = structure.u.clone();
-    structure.evaluate(&u0, &mut w.f, None);
+    structure.evaluate(&u0, &mut w.f[..w.n], None);
     w.rayleigh_active = !structure.uplifted();
     w.snapshot_damping(structure);
     w.rebuild_damping(structure);
