@@ -360,10 +360,22 @@ impl Structure {
     /// A signature of all material branches (changes when any fibre, spring, tendon or fuse
     /// changes branch): the transient solver refactorises its tangent when it changes.
     pub fn region_signature(&self) -> u64 {
+        self.signature(true)
+    }
+
+    /// [`Self::region_signature`] of every element but the fibre sections (whose branch changes
+    /// the transient solver applies to its factors as a rank-2 update).
+    pub fn region_signature_without_sections(&self) -> u64 {
+        self.signature(false)
+    }
+
+    fn signature(&self, sections: bool) -> u64 {
         let mut h: u64 = 0x9e37_79b9_7f4a_7c15;
         let mut mix = |x: u64| h = (h ^ x).wrapping_mul(0x100_0000_01b3);
-        for s in &self.sections {
-            mix(s.region_signature());
+        if sections {
+            for s in &self.sections {
+                mix(s.region_signature());
+            }
         }
         for s in &self.springs {
             mix(s.material().trial().2 as u64);

@@ -472,25 +472,6 @@ fn project(dofs: &[Option<usize>; 4], x: &[f64]) -> [f64; 2] {
     [at(2) - at(0), at(3) - at(1)]
 }
 
-/// Region signature of every element but the fibre sections (as [`Structure::region_signature`]).
-fn signature_without_sections(s: &Structure) -> u64 {
-    let mut h: u64 = 0x9e37_79b9_7f4a_7c15;
-    let mut mix = |x: u64| h = (h ^ x).wrapping_mul(0x100_0000_01b3);
-    for sp in &s.springs {
-        mix(sp.material().trial().2 as u64);
-    }
-    for t in &s.tendons {
-        mix(t.material().trial().2 as u64);
-    }
-    for ine in &s.inerters {
-        mix(ine.engaged as u64);
-        if let Some((_, fuse)) = &ine.fuse {
-            mix(fuse.material().trial().2 as u64);
-        }
-    }
-    h
-}
-
 impl Workspace {
     fn new(s: &Structure, levels: usize) -> Self {
         let n = s.n_dof;
@@ -865,7 +846,7 @@ impl Workspace {
             // change of the rocking section's fibres (contact, gap, crushing) is applied to the
             // cached factors as a rank-2 update instead ([`SectionUpdate`]).
             let (sig, section_sig) = match &self.section {
-                Some(_) => (signature_without_sections(s), s.sections[0].region_signature()),
+                Some(_) => (s.region_signature_without_sections(), s.sections[0].region_signature()),
                 None => (s.region_signature(), 0),
             };
             let section_changed = section_sig != self.factor_section_sig[c];
@@ -1315,6 +1296,16 @@ mod tests {
     use super::*;
     use crate::archetype::WallArchetype;
 
+    /// `check(storeys, configuration, wall)` for every thesis wall and configuration.
+    fn every_thesis_wall(mut check: impl FnMut(usize, &str, &crate::FibreWall)) {
+        for storeys in [3, 6, 9] {
+            let archetype = WallArchetype::thesis(storeys).unwrap();
+            for configuration in archetype.configurations().iter().map(|c| c.name.clone()).collect::<Vec<_>>() {
+                check(storeys, &configuration, &crate::FibreWall::new(&archetype, &configuration).unwrap());
+            }
+        }
+    }
+
     /// The rank-2 section update of a factorised `K_eff` solves the system with the section's
     /// new tangent: against `K_f + V ΔS Vᵀ` assembled densely and solved by nalgebra's LU (an
     /// independent factorisation), after the base rotates far enough to open a gap under part
@@ -1324,10 +1315,8 @@ mod tests {
     /// against the norm of nalgebra's inverse, 1e-9 relative round-off allowance).
     #[test]
     fn section_update_solves_with_the_new_section_tangent() {
-        for storeys in [3, 6, 9] {
-            let archetype = WallArchetype::thesis(storeys).unwrap();
-            for configuration in archetype.configurations().iter().map(|c| c.name.clone()).collect::<Vec<_>>() {
-                let wall = crate::FibreWall::new(&archetype, &configuration).unwrap();
+        every_thesis_wall(|storeys, configuration, wall| {
+            {
                 let mut s = wall.structure().clone();
                 let n = s.n_dof;
                 let mut w = Workspace::new(&s, 0);
@@ -1380,7 +1369,7 @@ mod tests {
                     assert!(bound >= norm * (1.0 - 1e-9), "{storeys} {configuration} {rotation}: bound {bound:e} < norm {norm:e}");
                 }
             }
-        }
+        });
     }
 
     /// The residual's element-by-element damping force equals the assembled damping matrix
@@ -1390,10 +1379,8 @@ mod tests {
     /// terms). Tolerance 1e-12 of the largest entry of `C·v` (summation order differs).
     #[test]
     fn damping_force_equals_assembled_damping_matrix_product() {
-        for storeys in [3, 6, 9] {
-            let archetype = WallArchetype::thesis(storeys).unwrap();
-            for configuration in archetype.configurations().iter().map(|c| c.name.clone()).collect::<Vec<_>>() {
-                let wall = crate::FibreWall::new(&archetype, &configuration).unwrap();
+        every_thesis_wall(|storeys, configuration, wall| {
+            {
                 let mut s = wall.structure().clone();
                 let n = s.n_dof;
                 // a deflected state: 1 % roof drift shape plus some vertical and rotational motion
@@ -1420,6 +1407,6 @@ mod tests {
                     }
                 }
             }
-        }
+        });
     }
 }
