@@ -123,8 +123,8 @@ impl Default for TransientSettings {
     /// `max_iterations = 25`, `max_halvings = 8`, line search on, no history,
     /// [`TerminalReset::FloorAcceleration`] (spec item 7), fixed steps, and the modified Newton
     /// of [`integrate`] (the factorised effective stiffness reused while convergence is fast and
-    /// no material branch changes: about one factorisation per 8–13 steps on the thesis walls
-    /// instead of one per iteration, for peaks equal to plain full Newton's —
+    /// no material branch changes, fibre contact changes applied as rank-2 updates: about one
+    /// factorisation per 110–160 steps on the thesis walls instead of one per iteration, for peaks equal to plain full Newton's —
     /// [`Self::with_full_newton`] — to ~1e-6 relative on drifts, see
     /// `tests/test_transient_modified_newton_matches_full_newton.rs`).
     fn default() -> Self {
