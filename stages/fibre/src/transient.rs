@@ -395,11 +395,6 @@ impl SectionUpdate {
         Self { dofs, n, w: vec![0.0; 2 * n * caches], g: vec![[0.0; 4]; caches], s: vec![[0.0; 3]; caches], w_norm: vec![0.0; caches] }
     }
 
-    /// `Vᵀ x`: (x_vb − x_vf, x_θb − x_θf).
-    fn project(&self, x: &[f64]) -> [f64; 2] {
-        project(&self.dofs, x)
-    }
-
     /// The section's `S` now (from its trial tangent).
     fn stiffness(section: &crate::fibre_section::FibreSection) -> [f64; 3] {
         let k = section.tangent();
@@ -456,7 +451,7 @@ impl SectionUpdate {
     /// `y ← K_new⁻¹ r` from `y = K_f⁻¹ r` with the update `p` of cache `c`.
     fn apply(&self, c: usize, p: &[f64; 4], y: &mut [f64]) {
         let n = self.n;
-        let z = self.project(y);
+        let z = project(&self.dofs, y);
         let u = [p[0] * z[0] + p[1] * z[1], p[2] * z[0] + p[3] * z[1]];
         let w = &self.w[2 * n * c..2 * n * (c + 1)];
         let (w0, w1) = w.split_at(n);
@@ -575,13 +570,12 @@ impl Workspace {
         self.c_without_rayleigh = false;
     }
 
-    /// Rebuild `c` from the structure's current state. The soil dashpots are constant: their
-    /// entries (`c_soil`, and its nonzeros `cz_*` for the product while Rayleigh damping is off)
-    /// are gathered once; with Rayleigh damping `c = c_soil + α·M + β·K_beams` is summed entry by
-    /// entry in [`Structure::damping_matrix`]'s order (bit-identical), and the product `C·v` runs
-    /// over the whole pattern (an exact zero entry adds ±0 to a sum that starts at +0, which
-    /// changes nothing, so it is bit-identical to the dense product too). Without Rayleigh
-    /// damping `C` holds only the soil dashpots, so it is not rebuilt while it stays off.
+    /// Rebuild `c` (used only in `K_eff`) for the converged state of [`Self::snapshot_damping`].
+    /// The soil dashpots are constant: their entries (`c_soil`, and its nonzeros `cz_*` for
+    /// [`Self::damping_force`]) are gathered once; with Rayleigh damping
+    /// `c = c_soil + α·M + β·K_beams` is summed entry by entry in [`Structure::damping_matrix`]'s
+    /// order. Without Rayleigh damping `C` holds only the soil dashpots, so it is not rebuilt
+    /// while it stays off.
     fn rebuild_damping(&mut self, s: &Structure) {
         self.damping_stale = false;
         if !self.rayleigh_active && self.c_without_rayleigh {
@@ -647,6 +641,13 @@ impl Workspace {
         } else if !self.c_without_rayleigh {
             self.damping_stale = true;
         }
+    }
+
+    /// The damping of the state a run starts from (once `rayleigh_active` is set): its
+    /// snapshot and `c`.
+    fn start_damping(&mut self, s: &Structure) {
+        self.snapshot_damping(s);
+        self.rebuild_damping(s);
     }
 
     /// `cv ← C·vt` for the damping of the last converged state: the soil dashpots' nonzeros,
@@ -851,11 +852,6 @@ impl Workspace {
             };
             let section_changed = section_sig != self.factor_section_sig[c];
             let slow = (it > 0 && norm > 0.125 * prev_norm) || sig != self.factor_sig[c];
-            // Converged without the solve when the correction it would produce is bounded below
-            // the tolerance: ‖Δu‖∞ ≤ ‖K_eff⁻¹‖∞·‖R‖∞ with the factorisation's bound on
-            // ‖K_eff⁻¹‖∞ (the same factorisation the solve would use: not stale, not slow). The
-            // accepted state is the one the solve-and-check below would accept, except when the
-            // correction is within round-off of the tolerance.
             let update = match &self.section {
                 Some(u) if section_changed && !stale && !slow => u.prepare(c, &s.sections[0]),
                 _ => None,
@@ -865,6 +861,11 @@ impl Workspace {
                 (Some(u), Some(p)) => u.amplification(c, p),
                 _ => 1.0,
             };
+            // Converged without the solve when the correction it would produce is bounded below
+            // the tolerance: ‖Δu‖∞ ≤ a·‖K_f⁻¹‖∞·‖R‖∞ with the factorisation's bound on ‖K_f⁻¹‖∞
+            // and the section update's amplification `a` (the factors the solve would use: not
+            // stale, not slow). The accepted state is the one the solve-and-check below would
+            // accept, except when the correction is within round-off of the tolerance.
             if !refactorise && norm <= settings.force_tolerance && amplification * self.lu[c].inverse_norm_bound() * norm <= settings.displacement_tolerance * (1.0 - 1e-9) {
                 stats.bounded_convergences += 1;
                 return Ok(());
@@ -1052,8 +1053,7 @@ pub fn integrate(
     let u0 = structure.u.clone();
     structure.evaluate(&u0, &mut w.f[..w.n], None);
     w.rayleigh_active = !structure.uplifted();
-    w.snapshot_damping(structure);
-    w.rebuild_damping(structure);
+    w.start_damping(structure);
     observer(&StepView { time: 0.0, ground_acceleration: ag0, u: &w.u, v: &w.v, a: &w.a, mass: &w.mass, rayleigh_active: w.rayleigh_active }, structure);
     if let Some(adaptive) = settings.adaptive() {
         let status = integrate_adaptive(&mut w, structure, &ground, duration, adaptive, settings, &mut stats, observer);
@@ -1316,58 +1316,55 @@ mod tests {
     #[test]
     fn section_update_solves_with_the_new_section_tangent() {
         every_thesis_wall(|storeys, configuration, wall| {
-            {
-                let mut s = wall.structure().clone();
-                let n = s.n_dof;
-                let mut w = Workspace::new(&s, 0);
-                w.build_damping_pattern(&s);
-                w.refresh_constraints(&s);
-                w.snapshot_damping(&s);
-                w.rebuild_damping(&s);
-                let u0 = s.u.clone();
-                let mut f = vec![0.0; n];
-                s.evaluate(&u0, &mut f, Some(&mut w.kt));
-                let mut stats = SolverStatistics::default();
-                w.factorise(&s, (0, 0), 1e-3, &mut stats).unwrap();
-                let c = w.cache();
-                let keff = w.keff.clone();
-                let before = SectionUpdate::stiffness(&s.sections[0]);
-                for rotation in [2e-4, 3e-3, -1e-2] {
-                    let mut u = u0.clone();
-                    u[wall.dofs().base[2].unwrap()] += rotation;
-                    s.evaluate(&u, &mut f, None);
-                    let after = SectionUpdate::stiffness(&s.sections[0]);
-                    assert_ne!(before, after, "{storeys} {configuration} {rotation}: the section tangent must change");
-                    let update = w.section.as_ref().unwrap();
-                    let p = update.prepare(c, &s.sections[0]).unwrap();
-                    let r: Vec<f64> = (0..n).map(|i| ((i as f64) * 0.7).sin() * 10.0).collect();
-                    let mut du = r.clone();
-                    w.lu[c].solve(&mut du);
-                    update.apply(c, &p, &mut du);
-                    // reference: K_f + V ΔS Vᵀ with V = [d1 d2] on (v_f, θ_f, v_b, θ_b)
-                    let d = [after[0] - before[0], after[1] - before[1], after[2] - before[2]];
-                    let dofs = s.sections[0].dofs;
-                    let mut v = DMatrix::<f64>::zeros(n, 2);
-                    for (col, (minus, plus)) in [(0usize, 2usize), (1, 3)].into_iter().enumerate() {
-                        if let Some(i) = dofs[minus] {
-                            v[(i, col)] -= 1.0;
-                        }
-                        if let Some(i) = dofs[plus] {
-                            v[(i, col)] += 1.0;
-                        }
+            let mut s = wall.structure().clone();
+            let n = s.n_dof;
+            let mut w = Workspace::new(&s, 0);
+            w.build_damping_pattern(&s);
+            w.refresh_constraints(&s);
+            w.start_damping(&s);
+            let u0 = s.u.clone();
+            let mut f = vec![0.0; n];
+            s.evaluate(&u0, &mut f, Some(&mut w.kt));
+            let mut stats = SolverStatistics::default();
+            w.factorise(&s, (0, 0), 1e-3, &mut stats).unwrap();
+            let c = w.cache();
+            let keff = w.keff.clone();
+            let before = SectionUpdate::stiffness(&s.sections[0]);
+            for rotation in [2e-4, 3e-3, -1e-2] {
+                let mut u = u0.clone();
+                u[wall.dofs().base[2].unwrap()] += rotation;
+                s.evaluate(&u, &mut f, None);
+                let after = SectionUpdate::stiffness(&s.sections[0]);
+                assert_ne!(before, after, "{storeys} {configuration} {rotation}: the section tangent must change");
+                let update = w.section.as_ref().unwrap();
+                let p = update.prepare(c, &s.sections[0]).unwrap();
+                let r: Vec<f64> = (0..n).map(|i| ((i as f64) * 0.7).sin() * 10.0).collect();
+                let mut du = r.clone();
+                w.lu[c].solve(&mut du);
+                update.apply(c, &p, &mut du);
+                // reference: K_f + V ΔS Vᵀ with V = [d1 d2] on (v_f, θ_f, v_b, θ_b)
+                let d = [after[0] - before[0], after[1] - before[1], after[2] - before[2]];
+                let dofs = s.sections[0].dofs;
+                let mut v = DMatrix::<f64>::zeros(n, 2);
+                for (col, (minus, plus)) in [(0usize, 2usize), (1, 3)].into_iter().enumerate() {
+                    if let Some(i) = dofs[minus] {
+                        v[(i, col)] -= 1.0;
                     }
-                    let ds = DMatrix::from_row_slice(2, 2, &[d[0], d[1], d[1], d[2]]);
-                    let knew: DMatrix<f64> = &keff + &v * &ds * v.transpose();
-                    let expected = knew.clone().lu().solve(&nalgebra::DVector::from_column_slice(&r)).unwrap();
-                    let scale = expected.amax();
-                    for i in 0..n {
-                        assert!((du[i] - expected[i]).abs() <= 1e-9 * scale, "{storeys} {configuration} {rotation}: dof {i}: {} vs {}", du[i], expected[i]);
+                    if let Some(i) = dofs[plus] {
+                        v[(i, col)] += 1.0;
                     }
-                    let inverse = knew.lu().try_inverse().unwrap();
-                    let norm = (0..n).map(|i| inverse.row(i).iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max);
-                    let bound = update.amplification(c, &p) * w.lu[c].inverse_norm_bound();
-                    assert!(bound >= norm * (1.0 - 1e-9), "{storeys} {configuration} {rotation}: bound {bound:e} < norm {norm:e}");
                 }
+                let ds = DMatrix::from_row_slice(2, 2, &[d[0], d[1], d[1], d[2]]);
+                let knew: DMatrix<f64> = &keff + &v * &ds * v.transpose();
+                let expected = knew.clone().lu().solve(&nalgebra::DVector::from_column_slice(&r)).unwrap();
+                let scale = expected.amax();
+                for i in 0..n {
+                    assert!((du[i] - expected[i]).abs() <= 1e-9 * scale, "{storeys} {configuration} {rotation}: dof {i}: {} vs {}", du[i], expected[i]);
+                }
+                let inverse = knew.lu().try_inverse().unwrap();
+                let norm = (0..n).map(|i| inverse.row(i).iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max);
+                let bound = update.amplification(c, &p) * w.lu[c].inverse_norm_bound();
+                assert!(bound >= norm * (1.0 - 1e-9), "{storeys} {configuration} {rotation}: bound {bound:e} < norm {norm:e}");
             }
         });
     }
@@ -1380,31 +1377,28 @@ mod tests {
     #[test]
     fn damping_force_equals_assembled_damping_matrix_product() {
         every_thesis_wall(|storeys, configuration, wall| {
-            {
-                let mut s = wall.structure().clone();
-                let n = s.n_dof;
-                // a deflected state: 1 % roof drift shape plus some vertical and rotational motion
-                let u: Vec<f64> = (0..n).map(|i| s.u[i] + 1e-3 * ((i as f64) * 0.37).sin()).collect();
-                let mut f = vec![0.0; n];
-                s.evaluate(&u, &mut f, None);
-                for rayleigh in [true, false] {
-                    let mut w = Workspace::new(&s, 0);
-                    w.build_damping_pattern(&s);
-                    w.rayleigh_active = rayleigh;
-                    w.snapshot_damping(&s);
-                    w.rebuild_damping(&s);
-                    for (i, v) in w.vt.iter_mut().enumerate() {
-                        *v = ((i as f64) * 1.3).cos() * 0.2;
-                    }
-                    w.damping_force(&s);
-                    let mut c = DMatrix::zeros(n, n);
-                    s.damping_matrix(rayleigh, &mut c);
-                    let expected = &c * nalgebra::DVector::from_column_slice(&w.vt);
-                    let scale = expected.amax();
-                    assert!(scale > 0.0);
-                    for i in 0..n {
-                        assert!((w.cv[i] - expected[i]).abs() <= 1e-12 * scale, "{storeys} storeys {configuration} rayleigh {rayleigh}: dof {i}: {} vs {}", w.cv[i], expected[i]);
-                    }
+            let mut s = wall.structure().clone();
+            let n = s.n_dof;
+            // a deflected state: 1 % roof drift shape plus some vertical and rotational motion
+            let u: Vec<f64> = (0..n).map(|i| s.u[i] + 1e-3 * ((i as f64) * 0.37).sin()).collect();
+            let mut f = vec![0.0; n];
+            s.evaluate(&u, &mut f, None);
+            for rayleigh in [true, false] {
+                let mut w = Workspace::new(&s, 0);
+                w.build_damping_pattern(&s);
+                w.rayleigh_active = rayleigh;
+                w.start_damping(&s);
+                for (i, v) in w.vt.iter_mut().enumerate() {
+                    *v = ((i as f64) * 1.3).cos() * 0.2;
+                }
+                w.damping_force(&s);
+                let mut c = DMatrix::zeros(n, n);
+                s.damping_matrix(rayleigh, &mut c);
+                let expected = &c * nalgebra::DVector::from_column_slice(&w.vt);
+                let scale = expected.amax();
+                assert!(scale > 0.0);
+                for i in 0..n {
+                    assert!((w.cv[i] - expected[i]).abs() <= 1e-12 * scale, "{storeys} storeys {configuration} rayleigh {rayleigh}: dof {i}: {} vs {}", w.cv[i], expected[i]);
                 }
             }
         });

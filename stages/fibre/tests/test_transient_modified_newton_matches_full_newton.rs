@@ -10,19 +10,11 @@
 //! less often (full Newton: at least once per step), and both complete.
 use rockfrag_fibre::{run_transient, FibreResponse, FibreWall, TransientSettings, TransientStatus, WallArchetype};
 
-const RDT: f64 = 0.005;
+mod common;
+use common::{pulse, RDT};
+
 /// Relative agreement required of every peak (measured max over the three configurations: 1.8e-4).
 const TOLERANCE: f64 = 1e-3;
-
-fn pulse() -> Vec<f64> {
-    // 0.35 g at 2 Hz for two cycles, then free vibration (4 s)
-    (0..=800)
-        .map(|i| {
-            let t = i as f64 * RDT;
-            if t < 1.0 { 0.35 * 9.80665 * (2.0 * std::f64::consts::PI * 2.0 * t).sin() } else { 0.0 }
-        })
-        .collect()
-}
 
 fn peaks(r: &FibreResponse) -> Vec<f64> {
     let mut p = vec![r.peak_roof_drift, r.peak_base_rotation_rad];

@@ -10,17 +10,8 @@
 //! bit-identical (deterministic).
 use rockfrag_fibre::{run_transient, AdaptiveStepping, FibreResponse, FibreWall, TransientSettings, TransientStatus, WallArchetype};
 
-const RDT: f64 = 0.005;
-
-fn pulse() -> Vec<f64> {
-    // 0.35 g at 2 Hz for two cycles, then free vibration (4 s)
-    (0..=800)
-        .map(|i| {
-            let t = i as f64 * RDT;
-            if t < 1.0 { 0.35 * 9.80665 * (2.0 * std::f64::consts::PI * 2.0 * t).sin() } else { 0.0 }
-        })
-        .collect()
-}
+mod common;
+use common::{pulse, RDT};
 
 fn peaks(r: &FibreResponse) -> [f64; 3] {
     [r.peak_roof_drift, r.max_interstorey_drift, r.peak_base_rotation_rad]
