@@ -89,14 +89,7 @@ impl EppMaterial {
     pub(crate) fn set_trial_strain_compression_gap(&mut self, strain: f64) -> (f64, EppRegion) {
         debug_assert_eq!(self.kind, EppKind::CompressionGap);
         self.trial_strain = strain;
-        let d = strain - self.committed_offset;
-        let state = if d > 0.0 {
-            (0.0, 0.0, EppRegion::Free)
-        } else if d >= -self.yield_strain {
-            (self.modulus * d, self.modulus, EppRegion::Elastic)
-        } else {
-            (-self.yield_stress, 0.0, EppRegion::YieldCompression)
-        };
+        let state = self.compression_gap_state(strain - self.committed_offset);
         self.trial_state = state;
         (state.0, state.2)
     }
@@ -117,15 +110,7 @@ impl EppMaterial {
                     (k * d, k, EppRegion::Elastic)
                 }
             }
-            EppKind::CompressionGap => {
-                if d > 0.0 {
-                    (0.0, 0.0, EppRegion::Free)
-                } else if d >= -ey {
-                    (k * d, k, EppRegion::Elastic)
-                } else {
-                    (-fy, 0.0, EppRegion::YieldCompression)
-                }
-            }
+            EppKind::CompressionGap => self.compression_gap_state(d),
             EppKind::TensionGap => {
                 if d < 0.0 {
                     (0.0, 0.0, EppRegion::Free)
@@ -135,6 +120,17 @@ impl EppMaterial {
                     (fy, 0.0, EppRegion::YieldTension)
                 }
             }
+        }
+    }
+    /// The compression-only gap law at `d = ε − offset`: open (`d > 0`), elastic, or crushed.
+    #[inline(always)]
+    fn compression_gap_state(&self, d: f64) -> (f64, f64, EppRegion) {
+        if d > 0.0 {
+            (0.0, 0.0, EppRegion::Free)
+        } else if d >= -self.yield_strain {
+            (self.modulus * d, self.modulus, EppRegion::Elastic)
+        } else {
+            (-self.yield_stress, 0.0, EppRegion::YieldCompression)
         }
     }
     /// Trial (stress, tangent, region).

@@ -328,7 +328,7 @@ pub fn trace_record<R: Rerun + ?Sized>(point: CloudPoint, settings: &CloudToIdaS
 ///
 /// # Errors
 /// Those of [`cloud_to_ida`]; a `trace_all` that returns another number of
-/// traces than it was given points is [`FragilityError::EmptyData`].
+/// traces than it was given points is [`FragilityError::TraceCountMismatch`].
 pub fn cloud_to_ida_with<F>(
     points: &[CloudPoint],
     fit: &CloudFit,
@@ -361,7 +361,7 @@ where
     let selected: Vec<CloudPoint> = selection.indices.iter().map(|&i| points[i]).collect();
     let traced = trace_all(&selected);
     if traced.len() != selected.len() {
-        return Err(FragilityError::EmptyData);
+        return Err(FragilityError::TraceCountMismatch { selected: selected.len(), traced: traced.len() });
     }
     for (p, t) in selected.iter().zip(traced) {
         let TracedRecord { mut trace, points: record_points, outcome, min_abs_ln_dcr } = t;

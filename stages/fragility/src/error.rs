@@ -26,6 +26,16 @@ pub enum FragilityError {
         outcomes: usize,
     },
 
+    /// A caller-supplied tracer of `cloud_to_ida_with` returned another number of record traces
+    /// than it was given selected records.
+    #[error("{traced} record traces returned for {selected} selected records")]
+    TraceCountMismatch {
+        /// Number of selected records handed to the tracer.
+        selected: usize,
+        /// Number of traces it returned.
+        traced: usize,
+    },
+
     /// An intensity measure that is not finite and `> 0`.
     #[error("intensity measure {index} must be finite and > 0, got {value}")]
     NonPositiveIm {
